@@ -29,6 +29,8 @@ std::vector<std::int64_t> increments(std::size_t n) {
 
 constexpr std::size_t increment_count = 1 << 16;
 
+std::uint64_t warm_up_events(std::size_t pending) { return std::max<std::uint64_t>(4'000'000, 20 * pending); }
+
 struct HoldModel {
   Kernel* kernel;
   const std::int64_t* inc;
@@ -44,11 +46,9 @@ void BM_KernelHold(benchmark::State& state) {
   Kernel kernel(1);
   HoldModel model{&kernel, inc.data()};
   for (std::size_t i = 0; i < n; ++i) model.fire();
-  // Warm up so that buckets and slots reach their steady size: every level-2 bucket of the
-  // queue (one per 65.5 us of simulated time, 256 of them) has been used once after 16.8 ms.
-  const std::uint64_t warm_up = std::max<std::uint64_t>(4'000'000, 20 * n);
-  while (kernel.events_dispatched() < warm_up || kernel.now() < time_zero + std::chrono::milliseconds(17))
-    kernel.run_until(kernel.now() + std::chrono::microseconds(10));
+  // Warm up so that the queue's tables (slots, free list, current-time list) reach their
+  // steady size and the population its steady spread of times.
+  while (kernel.events_dispatched() < warm_up_events(n)) kernel.run_until(kernel.now() + std::chrono::microseconds(10));
   std::uint64_t events = 0;
   std::uint64_t allocs_before = bench::allocations();
   for (auto _ : state) {
@@ -69,23 +69,26 @@ void BM_EventQueueHold(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const auto inc = increments(increment_count);
   EventQueue q;
-  std::int64_t now = 0;
   std::uint64_t k = 0;
   for (std::size_t i = 0; i < n; ++i)
     q.push(time_zero + Duration{inc[k++ & (increment_count - 1)]}, Phase::ecu, {nullptr, nullptr, 0});
   EventQueue::Event e;
+  for (std::uint64_t i = 0; i < warm_up_events(n); ++i) {
+    q.pop_until(TimePoint::max(), e);
+    q.push(e.time + Duration{inc[k++ & (increment_count - 1)]}, Phase::ecu, e.callback);
+  }
   std::uint64_t allocs_before = bench::allocations();
   std::uint64_t events = 0;
   for (auto _ : state) {
     q.pop_until(TimePoint::max(), e);
-    now = e.time.time_since_epoch().count();
-    q.push(time_zero + Duration{now + inc[k++ & (increment_count - 1)]}, Phase::ecu, e.callback);
+    q.push(e.time + Duration{inc[k++ & (increment_count - 1)]}, Phase::ecu, e.callback);
     ++events;
   }
+  // Before the counters: adding the first one to the map allocates.
+  const std::uint64_t allocs = bench::allocations() - allocs_before;
   state.SetItemsProcessed(static_cast<std::int64_t>(events));
   state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
-  state.counters["allocs_per_event"] =
-      static_cast<double>(bench::allocations() - allocs_before) / static_cast<double>(events);
+  state.counters["allocs_per_event"] = static_cast<double>(allocs) / static_cast<double>(events);
 }
 BENCHMARK(BM_EventQueueHold)->Arg(10'000);
 

@@ -23,6 +23,8 @@ struct LaterKey {
 EventQueue::EventQueue() {
   heads_.fill(none);
   slots_.reserve(64);
+  links_.reserve(64);
+  links_.emplace_back();
   slots_.emplace_back();  // slot 0 is never handed out, so a default EventId never matches
   now_.reserve(16);
 }
@@ -31,7 +33,7 @@ void EventQueue::put_now(std::uint32_t slot) {
   // Keep now_ sorted by descending order: the new entry goes nearer the back than every
   // entry with a larger order. New entries usually have the largest seq of their phase,
   // so the scan from the back stops early.
-  const Ranked r{slots_[slot].time, slots_[slot].order, slot};
+  const Ranked r{links_[slot].time, slots_[slot].order, slot};
   now_.push_back(r);
   std::size_t i = now_.size() - 1;
   while (i > 0 && now_[i - 1].order < r.order) {
@@ -43,9 +45,9 @@ void EventQueue::put_now(std::uint32_t slot) {
 
 // Inlined into its callers: it is the inner step of every move of an entry.
 [[gnu::always_inline]] inline void EventQueue::put(std::uint32_t slot) {
-  Slot& s = slots_[slot];
+  Link& s = links_[slot];
   if (s.time < last_time_) {
-    early_.push_back({s.time, s.order, slot});
+    early_.push_back({s.time, slots_[slot].order, slot});
     std::push_heap(early_.begin(), early_.end(), LaterKey{});
     return;
   }
@@ -69,13 +71,14 @@ EventId EventQueue::push(TimePoint time, Phase phase, Callback callback, std::ui
   if (free_slots_.empty()) {
     slot = static_cast<std::uint32_t>(slots_.size());
     slots_.emplace_back();
+    links_.emplace_back();
   } else {
     slot = free_slots_.back();
     free_slots_.pop_back();
   }
   Slot& s = slots_[slot];
   s.callback = callback;
-  s.time = static_cast<std::uint64_t>(time.time_since_epoch().count());
+  links_[slot].time = static_cast<std::uint64_t>(time.time_since_epoch().count());
   s.order = (static_cast<std::uint64_t>(phase) << order_shift) | (seq & seq_mask);
   s.owner = owner;
   s.cancelled = false;
@@ -147,8 +150,8 @@ const EventQueue::Ranked* EventQueue::settle() {
     const std::uint64_t above = level == levels - 1 ? 0 : last_time_ & ~((std::uint64_t{1} << (shift + 8)) - 1);
     last_time_ = above | (static_cast<std::uint64_t>(digit) << shift);
     for (std::uint32_t i = first; i != none;) {
-      const std::uint32_t next = slots_[i].next;
-      assert(slots_[i].time == last_time_ || ((std::bit_width(slots_[i].time ^ last_time_) - 1) >> 3) < level);
+      const std::uint32_t next = links_[i].next;
+      assert(links_[i].time == last_time_ || ((std::bit_width(links_[i].time ^ last_time_) - 1) >> 3) < level);
       put(i);
       i = next;
     }
@@ -178,7 +181,7 @@ bool EventQueue::pop_until(TimePoint limit, Event& out) {
   if (static_cast<std::int64_t>(front->time) > limit.time_since_epoch().count()) return false;
   const std::uint32_t index = front->slot;
   const Slot& slot = slots_[index];
-  out.time = TimePoint{Duration{static_cast<std::int64_t>(slot.time)}};
+  out.time = TimePoint{Duration{static_cast<std::int64_t>(front->time)}};
   out.phase = static_cast<Phase>(slot.order >> order_shift);
   out.seq = slot.order & seq_mask;
   out.owner = slot.owner;

@@ -6,8 +6,10 @@
 // whose time first differs from the reference time (the last one taken out) in byte L
 // sits in bucket (L, that byte), so an entry moves at most once per byte of its distance
 // to the front (two or three times for typical delays) and is never compared on the way.
-// Buckets are singly linked lists through the slot table, so the queue's memory is
-// proportional to the number of pending events whatever their spread. Entries at exactly
+// Buckets are singly linked lists through a table of 16-byte links (time, next), kept apart
+// from the rest of each entry so that moving a bucket walks a table small enough for the
+// core's cache; the queue's memory is proportional to the number of pending events
+// whatever their spread. Entries at exactly
 // the reference time wait in a short array sorted by (phase, seq).
 //
 // The reference time advances when the earliest entry is looked for (peek, or a
@@ -64,13 +66,15 @@ class EventQueue {
 
  private:
   static constexpr std::uint32_t none = UINT32_MAX;
-  struct Slot {
+  struct Slot {  // what an entry carries to its dispatch
     Callback callback;
-    std::uint64_t time = 0;
     std::uint64_t order = 0;  // phase << 56 | seq; seq 0 = free
     std::uint32_t owner = 0;
-    std::uint32_t next = none;  // next slot in the same bucket
     bool cancelled = false;
+  };
+  struct Link {  // what moving an entry between buckets reads and writes
+    std::uint64_t time = 0;
+    std::uint32_t next = none;  // next slot in the same bucket
   };
   struct Ranked {  // an entry of the current-time list or the early heap
     std::uint64_t time;
@@ -87,6 +91,7 @@ class EventQueue {
   void release(std::uint32_t slot) noexcept;
 
   std::vector<Slot> slots_;
+  std::vector<Link> links_;  // parallel to slots_
   std::vector<std::uint32_t> free_slots_;
   std::vector<Ranked> early_;   // entries below last_time_, a min-heap on (time, order)
   bool front_is_early_ = false;  // where settle() found the earliest entry
