@@ -146,9 +146,16 @@ const EventQueue::Ranked* EventQueue::settle() {
     // shares its digits down to `level`, so each falls into a lower level or the
     // current-time list, without a pass to find the bucket's earliest time first (a level-0
     // bucket holds exactly that time).
-    const int shift = 8 * level;
-    const std::uint64_t above = level == levels - 1 ? 0 : last_time_ & ~((std::uint64_t{1} << (shift + 8)) - 1);
-    last_time_ = above | (static_cast<std::uint64_t>(digit) << shift);
+    // A bucket with a single entry (the usual case when few events are pending, as in a
+    // co-simulation with a handful of periodic tasks) takes that entry's time instead, so
+    // it goes to the current-time list in one move rather than one per level.
+    if (links_[first].next == none) {
+      last_time_ = links_[first].time;
+    } else {
+      const int shift = 8 * level;
+      const std::uint64_t above = level == levels - 1 ? 0 : last_time_ & ~((std::uint64_t{1} << (shift + 8)) - 1);
+      last_time_ = above | (static_cast<std::uint64_t>(digit) << shift);
+    }
     for (std::uint32_t i = first; i != none;) {
       const std::uint32_t next = links_[i].next;
       assert(links_[i].time == last_time_ || ((std::bit_width(links_[i].time ^ last_time_) - 1) >> 3) < level);
