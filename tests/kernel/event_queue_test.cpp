@@ -67,8 +67,11 @@ TEST(EventQueue, CancelIsLazyAndExact) {
 }
 
 // The same random workload through the queue and through a std::priority_queue model.
-TEST(EventQueue, MatchesAReferenceHeapOnRandomWork) {
-  std::mt19937_64 rng(7);
+// Random pushes, cancels, peeks and pops, checked against a plain heap. `max_delay` sets
+// the spread of the pending times and `push_share` (of ten) the population: dense work
+// fills every bucket level, sparse work leaves single entries in high-level buckets.
+void expect_matches_reference_heap(std::uint64_t seed, std::int64_t max_delay, unsigned push_share) {
+  std::mt19937_64 rng(seed);
   EventQueue q;
   using Key = std::tuple<std::int64_t, int, std::uint64_t>;
   std::priority_queue<Key, std::vector<Key>, std::greater<>> reference;
@@ -78,16 +81,25 @@ TEST(EventQueue, MatchesAReferenceHeapOnRandomWork) {
   std::int64_t now = 0;
   for (int round = 0; round < 200'000; ++round) {
     const auto action = rng() % 10;
-    if (action < 6) {
-      const std::int64_t t = now + static_cast<std::int64_t>(rng() % 3 == 0 ? 0 : rng() % 5000);
+    if (action < push_share) {
+      const std::int64_t t = now + static_cast<std::int64_t>(rng() % 3 == 0 ? 0 : rng() % static_cast<std::uint64_t>(max_delay));
       const int phase = static_cast<int>(rng() % phase_count);
       ++seq;
       const EventId id = q.push(time_zero + Duration{t}, static_cast<Phase>(phase), {nullptr, nullptr, seq});
       reference.emplace(t, phase, seq);
       live.emplace_back(id, Key{t, phase, seq});
-    } else if (action < 7 && !live.empty()) {
+    } else if (action == push_share && !live.empty()) {
       const auto i = rng() % live.size();
       if (q.cancel(live[i].first)) cancelled.insert(std::get<2>(live[i].second));
+    } else if (action == push_share + 1) {
+      // peek() moves the queue's reference time forward; later pushes may fall below it.
+      while (!reference.empty() && cancelled.contains(std::get<2>(reference.top()))) reference.pop();
+      TimePoint time;
+      Phase phase;
+      ASSERT_EQ(q.peek(time, phase), !reference.empty());
+      if (!reference.empty()) {
+        EXPECT_EQ(time.time_since_epoch().count(), std::get<0>(reference.top()));
+      }
     } else {
       EventQueue::Event e;
       while (!reference.empty() && cancelled.contains(std::get<2>(reference.top()))) reference.pop();
@@ -104,6 +116,13 @@ TEST(EventQueue, MatchesAReferenceHeapOnRandomWork) {
     }
     if (live.size() > 4096) live.erase(live.begin(), live.begin() + 2048);
   }
+}
+
+TEST(EventQueue, MatchesAReferenceHeapOnDenseRandomWork) { expect_matches_reference_heap(7, 5000, 6); }
+
+TEST(EventQueue, MatchesAReferenceHeapOnSparseWidelySpreadWork) {
+  // About as many pops as pushes, so only a few events are pending, spread over up to 2^40 ns.
+  expect_matches_reference_heap(11, std::int64_t{1} << 40, 4);
 }
 
 }  // namespace
