@@ -141,20 +141,26 @@ const EventQueue::Ranked* EventQueue::settle() {
     head = none;
     words[static_cast<std::size_t>(digit >> 6)] &= ~(std::uint64_t{1} << (digit & 63));
     if (words[0] == 0 && words[1] == 0 && words[2] == 0 && words[3] == 0) occupied_levels_ &= ~(1u << level);
-    // The new reference is the bucket's lowest possible time: the digits above `level` of
-    // the old one, this digit, zeros below. Every entry of the bucket is at or after it and
-    // shares its digits down to `level`, so each falls into a lower level or the
-    // current-time list, without a pass to find the bucket's earliest time first (a level-0
-    // bucket holds exactly that time).
-    // A bucket with a single entry (the usual case when few events are pending, as in a
-    // co-simulation with a handful of periodic tasks) takes that entry's time instead, so
-    // it goes to the current-time list in one move rather than one per level.
-    if (links_[first].next == none) {
-      last_time_ = links_[first].time;
-    } else {
-      const int shift = 8 * level;
-      const std::uint64_t above = level == levels - 1 ? 0 : last_time_ & ~((std::uint64_t{1} << (shift + 8)) - 1);
-      last_time_ = above | (static_cast<std::uint64_t>(digit) << shift);
+    // The new reference is the bucket's earliest time when the bucket is short (found in a
+    // pass over at most `short_bucket` entries), so that a sparse queue, such as a
+    // co-simulation's handful of periodic events, moves its entries once rather than once
+    // per level. A longer bucket takes its lowest possible time instead: the digits above
+    // `level` of the old reference, this digit, zeros below; every entry is at or after it
+    // and shares its digits down to `level`, so each falls into a lower level or the
+    // current-time list without a search for the earliest first. A level-0 bucket holds
+    // exactly one time, which is both.
+    const int shift = 8 * level;
+    const std::uint64_t above = level == levels - 1 ? 0 : last_time_ & ~((std::uint64_t{1} << (shift + 8)) - 1);
+    last_time_ = above | (static_cast<std::uint64_t>(digit) << shift);
+    if (level > 0) {
+      constexpr int short_bucket = 8;
+      std::uint64_t earliest = UINT64_MAX;
+      std::uint32_t i = first;
+      for (int n = 0; i != none && n < short_bucket; ++n) {
+        earliest = std::min(earliest, links_[i].time);
+        i = links_[i].next;
+      }
+      if (i == none) last_time_ = earliest;
     }
     for (std::uint32_t i = first; i != none;) {
       const std::uint32_t next = links_[i].next;
