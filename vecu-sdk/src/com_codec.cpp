@@ -1,24 +1,35 @@
 #include "vecu/com_codec.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
 namespace vecu::com {
 namespace {
 
-// Visits the payload bit positions of the signal from its least significant raw bit (i = 0)
-// up. Motorola signals are walked from their most significant bit (the start bit) down, so
-// the positions are collected first.
+// Visits the signal's bits a byte at a time, from its least significant bits up:
+// f(byte, lowest bit in the byte, bit count, position of the chunk's lowest bit in the raw
+// value). Motorola signals start at their most significant bit (the start bit), so their
+// chunks are found from the top and the raw position counts down.
 template <class F>
-void for_each_bit(const SignalLayout& s, F&& f) noexcept {
+void for_each_chunk(const SignalLayout& s, F&& f) noexcept {
   if (s.order == ByteOrder::intel) {
-    for (std::uint32_t i = 0; i < s.length; ++i) f(i, s.start_bit + i);
+    std::uint32_t position = s.start_bit;
+    for (std::uint32_t done = 0; done < s.length;) {
+      const std::uint32_t bit = position % 8;
+      const std::uint32_t n = std::min(8 - bit, s.length - done);
+      f(position / 8, bit, n, done);
+      done += n;
+      position += n;
+    }
     return;
   }
-  std::uint32_t position = s.start_bit;
-  for (std::uint32_t i = s.length; i-- > 0;) {
-    f(i, position);
-    position = position % 8 == 0 ? position + 15 : position - 1;  // on to bit 7 of the next byte
+  std::uint32_t position = s.start_bit;  // the chunk's highest bit
+  for (std::uint32_t left = s.length; left > 0;) {
+    const std::uint32_t n = std::min(position % 8 + 1, left);
+    left -= n;
+    f(position / 8, position % 8 + 1 - n, n, left);
+    position = (position / 8 + 1) * 8 + 7;  // bit 7 of the next byte
   }
 }
 
@@ -33,7 +44,9 @@ std::string check(const SignalLayout& s, std::size_t payload_bytes) {
   if (s.encoding == Encoding::scaled && (s.factor == 0.0 || !std::isfinite(s.factor) || !std::isfinite(s.offset)))
     return "factor must be finite and non-zero, offset finite";
   std::uint32_t highest = 0;
-  for_each_bit(s, [&](std::uint32_t, std::uint32_t position) { highest = position > highest ? position : highest; });
+  for_each_chunk(s, [&](std::uint32_t byte, std::uint32_t bit, std::uint32_t n, std::uint32_t) {
+    highest = std::max(highest, 8 * byte + bit + n - 1);
+  });
   if (highest >= 8 * payload_bytes)
     return "bits " + std::to_string(s.start_bit) + ".. of a " + std::to_string(s.length) + "-bit signal reach bit " +
            std::to_string(highest) + ", beyond the " + std::to_string(payload_bytes) + "-byte payload";
@@ -42,20 +55,17 @@ std::string check(const SignalLayout& s, std::size_t payload_bytes) {
 
 std::uint64_t extract_raw(std::span<const std::uint8_t> payload, const SignalLayout& s) noexcept {
   std::uint64_t raw = 0;
-  for_each_bit(s, [&](std::uint32_t i, std::uint32_t position) {
-    const std::uint64_t bit = (payload[position / 8] >> (position % 8)) & 1u;
-    raw |= bit << i;
+  for_each_chunk(s, [&](std::uint32_t byte, std::uint32_t bit, std::uint32_t n, std::uint32_t at) {
+    raw |= static_cast<std::uint64_t>((payload[byte] >> bit) & ((1u << n) - 1)) << at;
   });
   return raw;
 }
 
 void insert_raw(std::span<std::uint8_t> payload, const SignalLayout& s, std::uint64_t raw) noexcept {
-  for_each_bit(s, [&](std::uint32_t i, std::uint32_t position) {
-    const auto bit = static_cast<std::uint8_t>(1u << (position % 8));
-    if ((raw >> i) & 1u)
-      payload[position / 8] = static_cast<std::uint8_t>(payload[position / 8] | bit);
-    else
-      payload[position / 8] = static_cast<std::uint8_t>(payload[position / 8] & ~bit);
+  for_each_chunk(s, [&](std::uint32_t byte, std::uint32_t bit, std::uint32_t n, std::uint32_t at) {
+    const auto field = static_cast<std::uint32_t>(((1u << n) - 1) << bit);
+    const auto value = static_cast<std::uint32_t>((raw >> at) << bit) & field;
+    payload[byte] = static_cast<std::uint8_t>((payload[byte] & ~field) | value);
   });
 }
 
