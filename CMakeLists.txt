@@ -57,6 +57,13 @@ install(FILES ${PROJECT_BINARY_DIR}/vecusimConfig.cmake ${PROJECT_BINARY_DIR}/ve
         DESTINATION ${VECUSIM_PACKAGE_DIR} COMPONENT sdk)
 install(TARGETS vecusim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
+# Counts heap allocations (replaces the global operator new and delete): for the
+# executables of allocation tests and benchmarks, which link it.
+if(VECUSIM_BUILD_TESTS OR VECUSIM_BUILD_BENCH)
+  add_library(vecusim_allocation_counter OBJECT tests/support/allocation_counter.cpp)
+  target_include_directories(vecusim_allocation_counter PUBLIC ${PROJECT_SOURCE_DIR}/tests/support)
+  target_link_libraries(vecusim_allocation_counter PRIVATE vecusim_warnings)
+endif()
 if(VECUSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

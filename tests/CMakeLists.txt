@@ -21,12 +21,6 @@ function(vecusim_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${arg_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# Counts heap allocations (replaces the global operator new): only for the executables of
-# allocation tests, which link it.
-add_library(vecusim_allocation_counter OBJECT support/allocation_counter.cpp)
-target_include_directories(vecusim_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(vecusim_allocation_counter PRIVATE vecusim_warnings)
-
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

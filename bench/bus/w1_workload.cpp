@@ -7,7 +7,7 @@
 #include <cstring>
 #include <vector>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "vecusim/bus/can_bus.hpp"
 #include "workloads.hpp"
 
@@ -77,11 +77,13 @@ W1Result run_w1(std::uint32_t n, std::uint64_t frames) {
   for (auto& node : nodes) node.queue_next();
   // Warm-up: the first round fills the identifier tables.
   kernel.run_until(TimePoint{std::chrono::milliseconds(10)});
-  const std::uint64_t before = allocations.load();
+  const std::uint64_t before = allocations_so_far();
   kernel.run_until(TimePoint{std::chrono::hours(24)});
-  W1Result r{bus.frames(), kernel.now(), 0, allocations.load() - before};
+  W1Result r{bus.frames(), kernel.now(), 0, allocations_so_far() - before};
   for (const auto& node : nodes) r.checksum += node.checksum;
   return r;
 }
+
+std::uint64_t allocations_so_far() noexcept { return static_cast<std::uint64_t>(vecusim::test::allocations()); }
 
 }  // namespace vecusim::bus::bench

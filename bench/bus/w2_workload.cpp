@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "vecusim/bus/can_bus.hpp"
 #include "vecusim/bus/traffic_generator.hpp"
 #include "workloads.hpp"
@@ -35,9 +35,9 @@ W2Result run_w2(TimePoint stop) {
   }
   for (auto& n : nodes) n->start(kernel, OwnerId{}, nullptr);
   kernel.run_until(TimePoint{std::chrono::seconds(1)});  // warm-up: identifier tables, queues
-  const std::uint64_t before = allocations.load();
+  const std::uint64_t before = allocations_so_far();
   kernel.run_until(stop - Duration{1});  // [0, stop)
-  W2Result r{bus.frames(), to_seconds(bus.busy_time()) / to_seconds(stop), Duration{0}, allocations.load() - before};
+  W2Result r{bus.frames(), to_seconds(bus.busy_time()) / to_seconds(stop), Duration{0}, allocations_so_far() - before};
   const auto stats = bus.id_statistics();
   for (std::size_t i = 0; i < 8 && i < stats.size(); ++i)
     r.max_response_top8 = std::max(r.max_response_top8, stats[i].max_response);

@@ -29,4 +29,7 @@ struct W2Result {
 /// W2, periodic: simulated over [0, stop).
 W2Result run_w2(TimePoint stop);
 
+/// Heap allocations of the process so far (the counter of the allocation tests).
+std::uint64_t allocations_so_far() noexcept;
+
 }  // namespace vecusim::bus::bench

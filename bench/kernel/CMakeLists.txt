@@ -1,1 +1,1 @@
-vecusim_add_bench(kernel_bench SOURCES event_queue_bench.cpp alloc_counter.cpp LIBS vecusim::kernel)
+vecusim_add_bench(kernel_bench SOURCES event_queue_bench.cpp LIBS vecusim::kernel vecusim_allocation_counter)

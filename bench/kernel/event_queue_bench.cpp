@@ -10,8 +10,9 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "vecusim/kernel.hpp"
 
 namespace {
@@ -28,6 +29,14 @@ std::vector<std::int64_t> increments(std::size_t n) {
 }
 
 constexpr std::size_t increment_count = 1 << 16;
+
+std::uint64_t allocations() { return static_cast<std::uint64_t>(test::allocations()); }
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
+}
 
 std::uint64_t warm_up_events(std::size_t pending) { return std::max<std::uint64_t>(4'000'000, 20 * pending); }
 
@@ -50,18 +59,18 @@ void BM_KernelHold(benchmark::State& state) {
   // steady size and the population its steady spread of times.
   while (kernel.events_dispatched() < warm_up_events(n)) kernel.run_until(kernel.now() + std::chrono::microseconds(10));
   std::uint64_t events = 0;
-  std::uint64_t allocs_before = bench::allocations();
+  std::uint64_t allocs_before = allocations();
   for (auto _ : state) {
     const std::uint64_t before = kernel.events_dispatched();
     kernel.run_until(kernel.now() + std::chrono::microseconds(1));
     events += kernel.events_dispatched() - before;
   }
-  const std::uint64_t allocs = bench::allocations() - allocs_before;
+  const std::uint64_t allocs = allocations() - allocs_before;
   state.SetItemsProcessed(static_cast<std::int64_t>(events));
   state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
   state.counters["allocs_per_event"] = static_cast<double>(allocs) / static_cast<double>(events);
   state.counters["pending"] = static_cast<double>(kernel.pending_events());
-  state.counters["peak_rss_mb"] = bench::peak_rss_mb();
+  state.counters["peak_rss_mb"] = peak_rss_mb();
 }
 BENCHMARK(BM_KernelHold)->Arg(10'000)->Arg(100)->Arg(100'000);
 
@@ -77,7 +86,7 @@ void BM_EventQueueHold(benchmark::State& state) {
     q.pop_until(TimePoint::max(), e);
     q.push(e.time + Duration{inc[k++ & (increment_count - 1)]}, Phase::ecu, e.callback);
   }
-  std::uint64_t allocs_before = bench::allocations();
+  std::uint64_t allocs_before = allocations();
   std::uint64_t events = 0;
   for (auto _ : state) {
     q.pop_until(TimePoint::max(), e);
@@ -85,7 +94,7 @@ void BM_EventQueueHold(benchmark::State& state) {
     ++events;
   }
   // Before the counters: adding the first one to the map allocates.
-  const std::uint64_t allocs = bench::allocations() - allocs_before;
+  const std::uint64_t allocs = allocations() - allocs_before;
   state.SetItemsProcessed(static_cast<std::int64_t>(events));
   state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
   state.counters["allocs_per_event"] = static_cast<double>(allocs) / static_cast<double>(events);

@@ -1,6 +1,7 @@
-// Counting heap allocations in a test: link allocation_counter.cpp into the test
-// executable (it replaces the global operator new and delete, so the executable holds only
-// tests that want that) and compare allocations() before and after the code under test.
+// Counting heap allocations in a test or a benchmark: link the vecusim_allocation_counter
+// target into the executable (it replaces the global operator new and delete, so the
+// executable holds only tests that want that) and compare allocations() before and after
+// the code under test.
 #pragma once
 
 namespace vecusim::test {
