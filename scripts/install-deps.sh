@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages vecusim needs to build, test and benchmark.
+# Installs the Debian packages vecusim needs to build, test and benchmark; with --fuzz
+# also clang and its libFuzzer runtime (make fuzz).
 # Idempotent: when everything is present it prints nothing and returns at once.
 set -euo pipefail
 
@@ -14,6 +15,12 @@ packages=(
   # the FMI tests unpack and list FMUs with unzip and zipinfo
   unzip
 )
+if [[ ${1:-} == --fuzz ]]; then
+  packages+=(clang libclang-rt-14-dev)
+elif [[ $# -gt 0 ]]; then
+  echo "install-deps: unknown argument '$1' (the only option is --fuzz)" >&2
+  exit 2
+fi
 
 # One dpkg-query for all packages keeps the no-op case fast.
 installed=$(dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null | awk '/install ok installed/ {print $1}' || true)

@@ -23,7 +23,8 @@ endfunction()
 
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  # tests/fuzz belongs to the fuzz preset (clang, libFuzzer), not to the test suites.
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir MATCHES "/fuzz$")
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -164,7 +164,7 @@ const EventQueue::Ranked* EventQueue::settle() {
     }
     for (std::uint32_t i = first; i != none;) {
       const std::uint32_t next = links_[i].next;
-      assert(links_[i].time == last_time_ || ((std::bit_width(links_[i].time ^ last_time_) - 1) >> 3) < level);
+      assert(links_[i].time == last_time_ || static_cast<int>((std::bit_width(links_[i].time ^ last_time_) - 1) >> 3) < level);
       put(i);
       i = next;
     }

@@ -78,7 +78,6 @@ class BlfReader final : public TraceReader {
   std::vector<std::uint8_t> data_;      // uncompressed container data not yet parsed
   std::size_t pos_ = 0;                 // next object in data_
   std::uint64_t container_at_ = 0;      // file offset of the container data_ ends with
-  std::uint64_t data_origin_ = 0;       // uncompressed offset of data_[0] within that container's data
   bool end_ = false;
 };
 
