@@ -27,6 +27,77 @@ EventQueue::EventQueue() {
   links_.emplace_back();
   slots_.emplace_back();  // slot 0 is never handed out, so a default EventId never matches
   now_.reserve(16);
+  small_.reserve(2 * small_limit);
+}
+
+void EventQueue::put_small(std::uint32_t slot) {
+  // Ascending from small_head_: a new entry is usually the latest, so the scan from the back
+  // stops at once. The taken entries before the head are dropped when the array is full.
+  if (small_.size() == small_.capacity() && small_head_ > 0) {
+    small_.erase(small_.begin(), small_.begin() + static_cast<std::ptrdiff_t>(small_head_));
+    small_head_ = 0;
+  }
+  const Ranked r{links_[slot].time, slots_[slot].order, slot};
+  small_.push_back(r);
+  std::size_t i = small_.size() - 1;
+  while (i > small_head_ && LaterKey{}(small_[i - 1], r)) {
+    small_[i] = small_[i - 1];
+    --i;
+  }
+  small_[i] = r;
+}
+
+void EventQueue::to_radix_heap() {
+  // The earliest stored time becomes the reference, so that no entry is below it.
+  last_time_ = small_[small_head_].time;
+  for (std::size_t i = small_head_; i < small_.size(); ++i) {
+    const std::uint32_t slot = small_[i].slot;
+    if (slots_[slot].cancelled) {
+      release(slot);
+      continue;
+    }
+    put(slot);
+  }
+  small_.clear();
+  small_head_ = 0;
+  small_form_ = false;
+}
+
+void EventQueue::to_small_array() {
+  auto keep = [this](std::uint32_t slot) {
+    if (slots_[slot].cancelled) {
+      release(slot);
+      return;
+    }
+    small_.push_back({links_[slot].time, slots_[slot].order, slot});
+  };
+  for (const Ranked& r : early_) keep(r.slot);
+  for (const Ranked& r : now_) keep(r.slot);
+  early_.clear();
+  now_.clear();
+  for (int level = 0; level < levels; ++level) {
+    if ((occupied_levels_ & (1u << level)) == 0) continue;
+    for (int w = 0; w < 4; ++w) {
+      std::uint64_t word = occupied_[static_cast<std::size_t>(level)][static_cast<std::size_t>(w)];
+      while (word != 0) {
+        const int digit = w * 64 + std::countr_zero(word);
+        word &= word - 1;
+        std::uint32_t& head = heads_[static_cast<std::size_t>(level * digits + digit)];
+        for (std::uint32_t i = head; i != none;) {
+          const std::uint32_t next = links_[i].next;
+          keep(i);
+          i = next;
+        }
+        head = none;
+      }
+    }
+    occupied_[static_cast<std::size_t>(level)] = {};
+  }
+  occupied_levels_ = 0;
+  front_is_early_ = false;
+  std::sort(small_.begin(), small_.end(), [](const Ranked& a, const Ranked& b) { return LaterKey{}(b, a); });
+  small_head_ = 0;
+  small_form_ = true;
 }
 
 void EventQueue::put_now(std::uint32_t slot) {
@@ -83,6 +154,13 @@ EventId EventQueue::push(TimePoint time, Phase phase, Callback callback, std::ui
   s.owner = owner;
   s.cancelled = false;
   ++live_;
+  if (small_form_) {
+    if (small_.size() - small_head_ < small_limit) {
+      put_small(slot);
+      return EventId{slot, seq};
+    }
+    to_radix_heap();
+  }
   put(slot);
   return EventId{slot, seq};
 }
@@ -106,6 +184,16 @@ void EventQueue::release(std::uint32_t slot) noexcept {
 }
 
 const EventQueue::Ranked* EventQueue::settle() {
+  if (small_form_) {
+    for (; small_head_ < small_.size(); ++small_head_) {
+      const Ranked& front = small_[small_head_];
+      if (!slots_[front.slot].cancelled) return &front;
+      release(front.slot);
+    }
+    small_.clear();
+    small_head_ = 0;
+    return nullptr;
+  }
   while (!early_.empty()) {
     const Ranked& front = early_.front();
     if (!slots_[front.slot].cancelled) {
@@ -172,7 +260,9 @@ const EventQueue::Ranked* EventQueue::settle() {
 }
 
 void EventQueue::pop_front() noexcept {
-  if (front_is_early_) {
+  if (small_form_) {
+    ++small_head_;
+  } else if (front_is_early_) {
     std::pop_heap(early_.begin(), early_.end(), LaterKey{});
     early_.pop_back();
   } else {
@@ -202,6 +292,7 @@ bool EventQueue::pop_until(TimePoint limit, Event& out) {
   pop_front();
   --live_;
   release(index);
+  if (!small_form_ && live_ <= small_return) to_small_array();
   return true;
 }
 

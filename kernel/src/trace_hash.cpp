@@ -1,5 +1,6 @@
 #include "vecusim/trace_hash.hpp"
 
+#include <cstring>
 #include <new>
 
 #include <fmt/format.h>
@@ -9,47 +10,59 @@ namespace vecusim {
 
 static XXH3_state_t* state(void* p) { return static_cast<XXH3_state_t*>(p); }
 
-TraceHash::TraceHash() : state_(XXH3_createState()) {
+TraceHash::TraceHash() : state_(XXH3_createState()), buffer_(new std::byte[buffer_size]) {
   if (state_ == nullptr) throw std::bad_alloc();
   XXH3_64bits_reset(state(state_));
 }
 
 TraceHash::~TraceHash() { XXH3_freeState(state(state_)); }
 
+void TraceHash::flush() const noexcept {
+  if (buffered_ == 0) return;
+  XXH3_64bits_update(state(state_), buffer_.get(), buffered_);
+  buffered_ = 0;
+}
+
+void TraceHash::append(const void* bytes, std::size_t size) noexcept {
+  if (buffered_ + size > buffer_size) {
+    flush();
+    if (size > buffer_size) {  // a large item goes in directly
+      XXH3_64bits_update(state(state_), bytes, size);
+      return;
+    }
+  }
+  std::memcpy(buffer_.get() + buffered_, bytes, size);
+  buffered_ += size;
+}
+
 void TraceHash::add(Tag tag, std::span<const std::byte> bytes) noexcept {
-  // Hashed in one shot; only the digest goes into the stream (one streaming update per item).
-  const std::uint64_t item[3] = {static_cast<std::uint64_t>(tag), bytes.size(), XXH3_64bits(bytes.data(), bytes.size())};
-  XXH3_64bits_update(state(state_), item, sizeof item);
+  const std::uint64_t head[2] = {static_cast<std::uint64_t>(tag), bytes.size()};
+  append(head, sizeof head);
+  append(bytes.data(), bytes.size());
   ++items_;
 }
 
 void TraceHash::add(Tag tag, TimePoint time, std::span<const std::byte> bytes) noexcept {
-  // The item is hashed in one shot and only its digest goes into the stream: one streaming
-  // update per item instead of three keeps the per-step cost low.
-  struct {
-    std::uint64_t tag;
-    std::int64_t time;
-    std::uint64_t size;
-    std::uint64_t digest;
-  } item{static_cast<std::uint64_t>(tag), time.time_since_epoch().count(), bytes.size(),
-         XXH3_64bits(bytes.data(), bytes.size())};
-  XXH3_64bits_update(state(state_), &item, sizeof item);
+  const std::uint64_t head[3] = {static_cast<std::uint64_t>(tag), static_cast<std::uint64_t>(time.time_since_epoch().count()),
+                                 bytes.size()};
+  append(head, sizeof head);
+  append(bytes.data(), bytes.size());
   ++items_;
 }
 
 void TraceHash::record(TimePoint time, std::string_view source, std::string_view what) noexcept {
-  const std::int64_t ns = time.time_since_epoch().count();
-  const auto t = static_cast<std::uint8_t>(Tag::event);
-  const std::uint64_t sizes[2] = {source.size(), what.size()};
-  XXH3_64bits_update(state(state_), &t, 1);
-  XXH3_64bits_update(state(state_), &ns, sizeof ns);
-  XXH3_64bits_update(state(state_), sizes, sizeof sizes);
-  XXH3_64bits_update(state(state_), source.data(), source.size());
-  XXH3_64bits_update(state(state_), what.data(), what.size());
+  const std::uint64_t head[4] = {static_cast<std::uint64_t>(Tag::event), static_cast<std::uint64_t>(time.time_since_epoch().count()),
+                                 source.size(), what.size()};
+  append(head, sizeof head);
+  append(source.data(), source.size());
+  append(what.data(), what.size());
   ++items_;
 }
 
-std::uint64_t TraceHash::value() const noexcept { return XXH3_64bits_digest(state(state_)); }
+std::uint64_t TraceHash::value() const noexcept {
+  flush();
+  return XXH3_64bits_digest(state(state_));
+}
 
 std::string TraceHash::hex() const { return fmt::format("{:016x}", value()); }
 

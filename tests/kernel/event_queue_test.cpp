@@ -66,11 +66,41 @@ TEST(EventQueue, CancelIsLazyAndExact) {
   EXPECT_TRUE(q.is_pending(c));
 }
 
+TEST(EventQueue, KeepsItsOrderWhenItChangesForm) {
+  // Forty events move the queue into its radix heap; a pop that leaves eight live ones
+  // moves it back into the small array while entries wait below the reference time (pushed
+  // after a peek) and at it. Expected: (time, phase, push order), independently of the form.
+  EventQueue q;
+  std::vector<EventId> ids;
+  for (std::uint64_t i = 0; i < 40; ++i) ids.push_back(q.push(time_zero + Duration{1000 + 10 * static_cast<std::int64_t>(i)}, Phase::ecu, {nullptr, nullptr, i}));
+  EventQueue::Event e;
+  ASSERT_TRUE(q.pop_until(TimePoint::max(), e));
+  EXPECT_EQ(e.callback.arg, 0u);
+  TimePoint t;
+  Phase p;
+  ASSERT_TRUE(q.peek(t, p));  // the reference moves to 1010
+  EXPECT_EQ(t, time_zero + 1010ns);
+  q.push(time_zero + 1010ns, Phase::bus, {nullptr, nullptr, 100});
+  q.push(time_zero + 1010ns, Phase::commit, {nullptr, nullptr, 101});
+  q.push(time_zero + 1005ns, Phase::ecu, {nullptr, nullptr, 102});
+  q.push(time_zero + 1005ns, Phase::ecu, {nullptr, nullptr, 103});
+  for (std::size_t i = 4; i < 40; ++i) EXPECT_TRUE(q.cancel(ids[i]));
+  EXPECT_EQ(q.size(), 7u);  // 1005 x2, 1010 x3, 1020, 1030
+  std::vector<std::uint64_t> order;
+  while (q.pop_until(TimePoint::max(), e)) {
+    order.push_back(e.callback.arg);
+    if (order.size() == 1) q.push(time_zero + 1015ns, Phase::ecu, {nullptr, nullptr, 104});
+  }
+  EXPECT_EQ(order, (std::vector<std::uint64_t>{102, 103, 101, 100, 1, 104, 2, 3}));
+}
+
 // The same random workload through the queue and through a std::priority_queue model.
 // Random pushes, cancels, peeks and pops, checked against a plain heap. `max_delay` sets
 // the spread of the pending times and `push_share` (of ten) the population: dense work
 // fills every bucket level, sparse work leaves single entries in high-level buckets.
-void expect_matches_reference_heap(std::uint64_t seed, std::int64_t max_delay, unsigned push_share) {
+// `push_share` may change with the round (a function of it), to move the population.
+template <class PushShare>
+void expect_matches_reference_heap_with(std::uint64_t seed, std::int64_t max_delay, PushShare push_share_of) {
   std::mt19937_64 rng(seed);
   EventQueue q;
   using Key = std::tuple<std::int64_t, int, std::uint64_t>;
@@ -80,6 +110,7 @@ void expect_matches_reference_heap(std::uint64_t seed, std::int64_t max_delay, u
   std::uint64_t seq = 0;
   std::int64_t now = 0;
   for (int round = 0; round < 200'000; ++round) {
+    const unsigned push_share = push_share_of(round);
     const auto action = rng() % 10;
     if (action < push_share) {
       const std::int64_t t = now + static_cast<std::int64_t>(rng() % 3 == 0 ? 0 : rng() % static_cast<std::uint64_t>(max_delay));
@@ -118,11 +149,23 @@ void expect_matches_reference_heap(std::uint64_t seed, std::int64_t max_delay, u
   }
 }
 
+void expect_matches_reference_heap(std::uint64_t seed, std::int64_t max_delay, unsigned push_share) {
+  expect_matches_reference_heap_with(seed, max_delay, [push_share](int) { return push_share; });
+}
+
 TEST(EventQueue, MatchesAReferenceHeapOnDenseRandomWork) { expect_matches_reference_heap(7, 5000, 6); }
 
 TEST(EventQueue, MatchesAReferenceHeapOnSparseWidelySpreadWork) {
   // About as many pops as pushes, so only a few events are pending, spread over up to 2^40 ns.
   expect_matches_reference_heap(11, std::int64_t{1} << 40, 4);
+}
+
+TEST(EventQueue, MatchesAReferenceHeapWhilePopulationsRiseAndFall) {
+  // Waves of pushes then pops: the population goes from empty to about a hundred (or fifty)
+  // and back, through both forms of the queue (a small sorted array, the radix heap) and
+  // across the bounds between them, with cancels, peeks and pushes below the reference.
+  expect_matches_reference_heap_with(13, 3000, [](int round) { return round % 600 < 200 ? 7u : 2u; });
+  expect_matches_reference_heap_with(17, std::int64_t{1} << 36, [](int round) { return round % 300 < 120 ? 6u : 2u; });
 }
 
 }  // namespace

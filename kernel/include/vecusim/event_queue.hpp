@@ -16,6 +16,14 @@
 // pop_until that stops at its limit), so a later insert can fall below it; such entries
 // wait in a second small heap ordered by (time, phase, seq), ahead of everything else.
 //
+// A queue of a few entries, such as a co-simulation's handful of periodic events or a bus's
+// next frame end, costs less as one array sorted by (time, phase, seq): a push is a short
+// binary search and move, a pop takes the last element, and nothing is redistributed. The
+// queue keeps that form while at most `small_limit` entries are stored, moves into the radix
+// heap when more arrive, and back when a pop leaves at most `small_return` live ones (far
+// apart, so that a population near one bound does not convert at every event). Both forms
+// give the same order: it is the order of the keys.
+//
 // Cancel is lazy: the entry stays where it is and is dropped when it reaches the front.
 // Sequence numbers have 56 bits (about 7 * 10^16 events, a century at 20 million a second).
 // Slots are reused, so in steady state nothing is allocated.
@@ -81,10 +89,15 @@ class EventQueue {
     std::uint64_t order;
     std::uint32_t slot;
   };
+  static constexpr std::size_t small_limit = 32;
+  static constexpr std::size_t small_return = 8;
   static constexpr int levels = 8;    // bytes of a 64-bit time
   static constexpr int digits = 256;  // values of a byte
 
   void put(std::uint32_t slot);
+  void put_small(std::uint32_t slot);
+  void to_radix_heap();
+  void to_small_array();
   void put_now(std::uint32_t slot);
   const Ranked* settle();  // the earliest live entry (in early_ or now_), or null
   void pop_front() noexcept;
@@ -93,6 +106,9 @@ class EventQueue {
   std::vector<Slot> slots_;
   std::vector<Link> links_;  // parallel to slots_
   std::vector<std::uint32_t> free_slots_;
+  bool small_form_ = true;     // every entry is in small_ (and none in the radix heap)
+  std::vector<Ranked> small_;  // the small form: ascending (time, order) from small_head_
+  std::size_t small_head_ = 0;  // the next entry of small_
   std::vector<Ranked> early_;   // entries below last_time_, a min-heap on (time, order)
   bool front_is_early_ = false;  // where settle() found the earliest entry
   std::vector<Ranked> now_;     // entries at last_time_, sorted by descending order (the next is last)

@@ -11,10 +11,15 @@
 //    queued / arbitration-start / end times;
 //  - every event a component reports as observable (task overruns, drops, log messages
 //    of plug-ins), through record().
-// Wall-clock times and file paths never go in. The function is XXH3-64 (libxxhash).
+// Wall-clock times and file paths never go in. The function is XXH3-64 (libxxhash) of the
+// items one after another, each as its tag, (time,) size and bytes. Items are copied into a
+// buffer of a few kilobytes and hashed a buffer at a time: a frame or a sample row costs a
+// copy, not a call into the hash with its fixed cost.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -45,7 +50,15 @@ class TraceHash {
   std::uint64_t items() const noexcept { return items_; }
 
  private:
+  void append(const void* bytes, std::size_t size) noexcept;
+  void flush() const noexcept;
+
+  static constexpr std::size_t buffer_size = 4096;
   void* state_;  // XXH3_state_t, kept out of this header
+  std::unique_ptr<std::byte[]> buffer_;
+  // What is in buffer_ but not yet in state_; flushed by value() too, which is const
+  // because it changes nothing observable.
+  mutable std::size_t buffered_ = 0;
   std::uint64_t items_ = 0;
 };
 
