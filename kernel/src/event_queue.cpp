@@ -27,19 +27,17 @@ EventQueue::EventQueue() {
   links_.emplace_back();
   slots_.emplace_back();  // slot 0 is never handed out, so a default EventId never matches
   now_.reserve(16);
-  small_.reserve(2 * small_limit);
 }
 
-void EventQueue::put_small(std::uint32_t slot) {
-  // Ascending from small_head_: a new entry is usually the latest, so the scan from the back
-  // stops at once. The taken entries before the head are dropped when the array is full.
-  if (small_.size() == small_.capacity() && small_head_ > 0) {
-    small_.erase(small_.begin(), small_.begin() + static_cast<std::ptrdiff_t>(small_head_));
+[[gnu::always_inline]] inline void EventQueue::put_small(std::uint32_t slot) {
+  // A new entry is usually the latest, so the scan from the back stops at once.
+  if (small_tail_ == small_.size()) {
+    std::copy(small_.begin() + small_head_, small_.end(), small_.begin());
+    small_tail_ -= small_head_;
     small_head_ = 0;
   }
   const Ranked r{links_[slot].time, slots_[slot].order, slot};
-  small_.push_back(r);
-  std::size_t i = small_.size() - 1;
+  std::uint32_t i = small_tail_++;
   while (i > small_head_ && LaterKey{}(small_[i - 1], r)) {
     small_[i] = small_[i - 1];
     --i;
@@ -50,7 +48,7 @@ void EventQueue::put_small(std::uint32_t slot) {
 void EventQueue::to_radix_heap() {
   // The earliest stored time becomes the reference, so that no entry is below it.
   last_time_ = small_[small_head_].time;
-  for (std::size_t i = small_head_; i < small_.size(); ++i) {
+  for (std::uint32_t i = small_head_; i < small_tail_; ++i) {
     const std::uint32_t slot = small_[i].slot;
     if (slots_[slot].cancelled) {
       release(slot);
@@ -58,8 +56,7 @@ void EventQueue::to_radix_heap() {
     }
     put(slot);
   }
-  small_.clear();
-  small_head_ = 0;
+  small_head_ = small_tail_ = 0;
   small_form_ = false;
 }
 
@@ -69,7 +66,7 @@ void EventQueue::to_small_array() {
       release(slot);
       return;
     }
-    small_.push_back({links_[slot].time, slots_[slot].order, slot});
+    small_[small_tail_++] = {links_[slot].time, slots_[slot].order, slot};
   };
   for (const Ranked& r : early_) keep(r.slot);
   for (const Ranked& r : now_) keep(r.slot);
@@ -95,8 +92,7 @@ void EventQueue::to_small_array() {
   }
   occupied_levels_ = 0;
   front_is_early_ = false;
-  std::sort(small_.begin(), small_.end(), [](const Ranked& a, const Ranked& b) { return LaterKey{}(b, a); });
-  small_head_ = 0;
+  std::sort(small_.begin(), small_.begin() + small_tail_, [](const Ranked& a, const Ranked& b) { return LaterKey{}(b, a); });
   small_form_ = true;
 }
 
@@ -155,7 +151,7 @@ EventId EventQueue::push(TimePoint time, Phase phase, Callback callback, std::ui
   s.cancelled = false;
   ++live_;
   if (small_form_) {
-    if (small_.size() - small_head_ < small_limit) {
+    if (small_tail_ - small_head_ < small_limit) {
       put_small(slot);
       return EventId{slot, seq};
     }
@@ -185,13 +181,12 @@ void EventQueue::release(std::uint32_t slot) noexcept {
 
 const EventQueue::Ranked* EventQueue::settle() {
   if (small_form_) {
-    for (; small_head_ < small_.size(); ++small_head_) {
+    for (; small_head_ < small_tail_; ++small_head_) {
       const Ranked& front = small_[small_head_];
       if (!slots_[front.slot].cancelled) return &front;
       release(front.slot);
     }
-    small_.clear();
-    small_head_ = 0;
+    small_head_ = small_tail_ = 0;
     return nullptr;
   }
   while (!early_.empty()) {
