@@ -29,20 +29,53 @@ EventQueue::EventQueue() {
   now_.reserve(16);
 }
 
+void EventQueue::recentre_small() noexcept {
+  const std::uint32_t n = small_tail_ - small_head_;
+  const std::uint32_t head = static_cast<std::uint32_t>(small_.size() - n) / 2;
+  if (head < small_head_) {
+    std::copy(small_.begin() + small_head_, small_.begin() + small_tail_, small_.begin() + head);
+  } else {
+    std::copy_backward(small_.begin() + small_head_, small_.begin() + small_tail_, small_.begin() + head + n);
+  }
+  small_head_ = head;
+  small_tail_ = head + n;
+}
+
 [[gnu::always_inline]] inline void EventQueue::put_small(std::uint32_t slot) {
-  // A new entry is usually the latest, so the scan from the back stops at once.
-  if (small_tail_ == small_.size()) {
-    std::copy(small_.begin() + small_head_, small_.end(), small_.begin());
-    small_tail_ -= small_head_;
-    small_head_ = 0;
-  }
+  // The common cases are an entry after every other (a periodic event) and one before every
+  // other (the next frame end of a bus among periodic releases): both are a store at an end.
+  // Otherwise the shorter side of the insertion point moves by one.
   const Ranked r{links_[slot].time, slots_[slot].order, slot};
-  std::uint32_t i = small_tail_++;
-  while (i > small_head_ && LaterKey{}(small_[i - 1], r)) {
-    small_[i] = small_[i - 1];
-    --i;
+  if (small_head_ == small_tail_ || LaterKey{}(r, small_[small_tail_ - 1])) {
+    if (small_tail_ == small_.size()) recentre_small();
+    small_[small_tail_++] = r;
+    return;
   }
-  small_[i] = r;
+  if (LaterKey{}(small_[small_head_], r)) {
+    if (small_head_ == 0) recentre_small();
+    small_[--small_head_] = r;
+    return;
+  }
+  const auto first = small_.begin() + small_head_;
+  const auto last = small_.begin() + small_tail_;
+  const auto at = std::upper_bound(first, last, r, [](const Ranked& a, const Ranked& b) { return LaterKey{}(b, a); });
+  if (at - first < last - at && small_head_ > 0) {
+    std::copy(first, at, first - 1);
+    --small_head_;
+    *(at - 1) = r;
+  } else {
+    if (small_tail_ == small_.size()) {
+      const std::uint32_t offset = static_cast<std::uint32_t>(at - first);
+      recentre_small();
+      const auto moved = small_.begin() + small_head_ + offset;
+      std::copy_backward(moved, small_.begin() + small_tail_, small_.begin() + small_tail_ + 1);
+      *moved = r;
+    } else {
+      std::copy_backward(at, last, last + 1);
+      *at = r;
+    }
+    ++small_tail_;
+  }
 }
 
 void EventQueue::to_radix_heap() {
@@ -56,7 +89,7 @@ void EventQueue::to_radix_heap() {
     }
     put(slot);
   }
-  small_head_ = small_tail_ = 0;
+  small_head_ = small_tail_ = small_limit;
   small_form_ = false;
 }
 
@@ -92,7 +125,7 @@ void EventQueue::to_small_array() {
   }
   occupied_levels_ = 0;
   front_is_early_ = false;
-  std::sort(small_.begin(), small_.begin() + small_tail_, [](const Ranked& a, const Ranked& b) { return LaterKey{}(b, a); });
+  std::sort(small_.begin() + small_head_, small_.begin() + small_tail_, [](const Ranked& a, const Ranked& b) { return LaterKey{}(b, a); });
   small_form_ = true;
 }
 
@@ -186,7 +219,7 @@ const EventQueue::Ranked* EventQueue::settle() {
       if (!slots_[front.slot].cancelled) return &front;
       release(front.slot);
     }
-    small_head_ = small_tail_ = 0;
+    small_head_ = small_tail_ = small_limit;  // the middle: room on both sides
     return nullptr;
   }
   while (!early_.empty()) {

@@ -96,6 +96,7 @@ class EventQueue {
 
   void put(std::uint32_t slot);
   void put_small(std::uint32_t slot);
+  void recentre_small() noexcept;
   void to_radix_heap();
   void to_small_array();
   void put_now(std::uint32_t slot);
@@ -107,11 +108,11 @@ class EventQueue {
   std::vector<Link> links_;  // parallel to slots_
   std::vector<std::uint32_t> free_slots_;
   bool small_form_ = true;     // every entry is in small_ (and none in the radix heap)
-  // The small form: entries [small_head_, small_tail_) ascending by (time, order); the room
-  // before the head is reclaimed when the tail reaches the end.
+  // The small form: entries [small_head_, small_tail_) ascending by (time, order), with room
+  // on both sides (recentred when an end is reached).
   std::array<Ranked, 2 * small_limit> small_;
-  std::uint32_t small_head_ = 0;
-  std::uint32_t small_tail_ = 0;
+  std::uint32_t small_head_ = small_limit;
+  std::uint32_t small_tail_ = small_limit;
   std::vector<Ranked> early_;   // entries below last_time_, a min-heap on (time, order)
   bool front_is_early_ = false;  // where settle() found the earliest entry
   std::vector<Ranked> now_;     // entries at last_time_, sorted by descending order (the next is last)
