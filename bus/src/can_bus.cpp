@@ -160,7 +160,8 @@ void CanBus::fetch_from_drivers() {
     if (d.mailbox_full_ || !d.wants_fetch_) continue;
     CanFrame frame;
     TimePoint queued = kernel_->now();
-    if (!d.options_.source.function(d.options_.source.context, d.options_.selector, frame, queued)) {
+    std::uint64_t user = 0;
+    if (!d.options_.source.function(d.options_.source.context, d.options_.selector, frame, queued, user)) {
       d.wants_fetch_ = false;
       continue;
     }
@@ -169,6 +170,7 @@ void CanBus::fetch_from_drivers() {
         throw Error(errc::bad_value, fmt::format("bus '{}', device '{}': invalid CAN frame {} from its FrameSource: {}",
                                                name(), d.name(), to_string(frame), *why));
     d.mailbox_ = QueuedFrame{frame, queued, arbitration_key(frame), ++d.mailbox_.ticket};
+    d.mailbox_.user = user;
     d.mailbox_full_ = true;
     refresh_candidate(d);
   }
@@ -188,6 +190,7 @@ bool CanBus::take_winner(Transmission& out) {
   out.queued = q.queued;
   out.attempts = q.attempts + static_cast<std::uint32_t>(arbitrations_ - q.joined);
   out.arbitration_start = kernel_->now();
+  out.user = q.user;
   if (d.layer() == Layer::driver) {
     d.mailbox_full_ = false;
     d.mailbox_.candidate = false;

@@ -54,11 +54,11 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
                      [&](const AcceptanceFilter& f) { return f.matches(id); });
 }
 
-TransmitQueue::Push NetworkInterface::add(const CanFrame& frame) {
+TransmitQueue::Push NetworkInterface::add(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
   if (options_.layer != Layer::protocol) throw_wrong_layer(*bus_, name_, options_.layer, "add()");
   if (!is_valid(frame, bus_->config_.fd))
     if (auto why = validate(frame, bus_->config_.fd)) throw_invalid(*bus_, name_, frame, *why);
-  return enqueue(frame);
+  return enqueue(frame, user, removed_user);
 }
 
 TransmitQueue::Push NetworkInterface::transmit_pdu(std::span<const std::uint8_t> payload, CanId id) {
@@ -83,9 +83,9 @@ TransmitQueue::Push NetworkInterface::transmit_pdu(std::span<const std::uint8_t>
   return enqueue(f);
 }
 
-TransmitQueue::Push NetworkInterface::enqueue(const CanFrame& frame) {
+TransmitQueue::Push NetworkInterface::enqueue(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
   CanId dropped;
-  const auto result = queue_.push(frame, bus_->kernel().now(), &dropped);
+  const auto result = queue_.push(frame, bus_->kernel().now(), user, &dropped, removed_user);
   if (result != TransmitQueue::Push::queued) [[unlikely]] {
     if (result == TransmitQueue::Push::dropped_newest || result == TransmitQueue::Push::dropped_oldest)
       bus_->count_drop(dropped);

@@ -45,13 +45,21 @@ void TransmitQueue::erase_at(std::uint32_t position) noexcept {
 }
 
 TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued, CanId* dropped) {
+  return push(frame, queued, 0, dropped, nullptr);
+}
+
+TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped,
+                                        std::uint64_t* removed_user) {
+  if (removed_user != nullptr) *removed_user = 0;
   const ArbitrationKey key = arbitration_key(frame);
   if (config_.order == QueueOrder::overwrite) {
     for (std::uint32_t i = 0; i < size_; ++i) {
       QueuedFrame& q = slots_[at(i)];
       if (q.frame.id == frame.id && q.key == key) {
+        if (removed_user != nullptr) *removed_user = q.user;
         q.frame = frame;
         q.queued = queued;
+        q.user = user;
         q.attempts = 0;
         q.candidate = false;  // a new frame: the MAC starts counting its attempts again
         ++overwritten_;
@@ -65,6 +73,7 @@ TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued,
       case OverflowPolicy::drop_newest:
         ++dropped_;
         if (dropped != nullptr) *dropped = frame.id;
+        if (removed_user != nullptr) *removed_user = user;
         return Push::dropped_newest;
       case OverflowPolicy::error:
         throw Error(errc::model_failed,
@@ -77,6 +86,7 @@ TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued,
           if (a.queued < b.queued || (a.queued == b.queued && a.ticket < b.ticket)) oldest = i;
         }
         if (dropped != nullptr) *dropped = slots_[at(oldest)].frame.id;
+        if (removed_user != nullptr) *removed_user = slots_[at(oldest)].user;
         erase_at(oldest);
         ++dropped_;
         result = Push::dropped_oldest;
@@ -94,6 +104,7 @@ TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued,
   q.attempts = 0;
   q.joined = 0;
   q.candidate = false;
+  q.user = user;
   insert(slot);
   return result;
 }

@@ -15,13 +15,14 @@ struct Seen {
   TimePoint end;
   std::uint32_t attempts;
   std::uint32_t sender;
+  std::uint64_t user;
 };
 
 struct Recorder {
   std::vector<Seen> received;
   std::vector<Seen> confirmed;
   static Seen of(const Transmission& t) {
-    return {t.frame.id.value, t.frame.data[0], t.arbitration_start, t.end, t.attempts, t.sender.value};
+    return {t.frame.id.value, t.frame.data[0], t.arbitration_start, t.end, t.attempts, t.sender.value, t.user};
   }
   void on_receive(const Transmission& t) { received.push_back(of(t)); }
   void on_confirm(const Transmission& t) { confirmed.push_back(of(t)); }

@@ -548,5 +548,38 @@ TEST(CanBus, FrameTimesAtRatesThatDoNotDivideTheNanosecond) {
   EXPECT_EQ(l.received[1].end - l.received[1].start, frame_duration(frame_bits(frame8(0x001)), {333'333}));
 }
 
+// The sender's tag of a frame reaches every receiver and the confirmation, at the
+// protocol layer (add) and the driver layer (FrameSource).
+TEST_F(ThreeNodes, TheSendersTagComesBackToReceiversAndConfirmation) {
+  struct Tagged {
+    bool given = false;
+    bool next(MessageSelector, CanFrame& f, TimePoint&, std::uint64_t& user) {
+      if (given) return false;
+      given = true;
+      f = frame8(0x050);
+      user = 42;
+      return true;
+    }
+  } source;
+  Recorder d;
+  DeviceOptions o = d.options(Layer::driver);
+  o.source = FrameSource::member<&Tagged::next>(&source);
+  auto& driver = bus.attach("driver", o);
+  na->add(frame8(0x100), 7);
+  nb->add(frame8(0x200));
+  driver.request_transmission();
+  kernel.run_until(TimePoint{1s});
+  ASSERT_EQ(listener.received_ids(), (std::vector<std::uint32_t>{0x050, 0x100, 0x200}));
+  EXPECT_EQ(listener.received[0].user, 42u);
+  EXPECT_EQ(listener.received[1].user, 7u);
+  EXPECT_EQ(listener.received[2].user, 0u);
+  ASSERT_EQ(c.received.size(), 3u);
+  EXPECT_EQ(c.received[1].user, 7u);
+  ASSERT_EQ(a.confirmed.size(), 1u);
+  EXPECT_EQ(a.confirmed[0].user, 7u);
+  ASSERT_EQ(d.confirmed.size(), 1u);
+  EXPECT_EQ(d.confirmed[0].user, 42u);
+}
+
 }  // namespace
 }  // namespace vecusim::bus

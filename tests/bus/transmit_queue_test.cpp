@@ -112,6 +112,30 @@ TEST(TransmitQueue, OverflowDropOldest) {
   EXPECT_EQ(q.dropped(), 1u);
 }
 
+TEST(TransmitQueue, SaysWhoseFrameItLetGoOfUnsent) {
+  std::uint64_t removed = 99;
+  CanId dropped;
+  TransmitQueue newest({QueueOrder::priority, 1, OverflowPolicy::drop_newest});
+  EXPECT_EQ(newest.push(frame(0x300), TimePoint{}, 1, &dropped, &removed), TransmitQueue::Push::queued);
+  EXPECT_EQ(removed, 0u);
+  EXPECT_EQ(newest.push(frame(0x100), TimePoint{}, 2, &dropped, &removed), TransmitQueue::Push::dropped_newest);
+  EXPECT_EQ(removed, 2u);
+  EXPECT_EQ(newest.front().user, 1u);
+
+  TransmitQueue oldest({QueueOrder::priority, 2, OverflowPolicy::drop_oldest});
+  oldest.push(frame(0x100), TimePoint{1ms}, 1, &dropped, &removed);
+  oldest.push(frame(0x300), TimePoint{2ms}, 2, &dropped, &removed);
+  EXPECT_EQ(oldest.push(frame(0x200), TimePoint{3ms}, 3, &dropped, &removed), TransmitQueue::Push::dropped_oldest);
+  EXPECT_EQ(removed, 1u);
+  EXPECT_EQ(oldest.front().user, 3u);  // 0x200 is now the most urgent
+
+  TransmitQueue overwrite({QueueOrder::overwrite, 4, OverflowPolicy::drop_newest});
+  overwrite.push(frame(0x100, 1), TimePoint{1ms}, 5, &dropped, &removed);
+  EXPECT_EQ(overwrite.push(frame(0x100, 2), TimePoint{2ms}, 6, &dropped, &removed), TransmitQueue::Push::replaced);
+  EXPECT_EQ(removed, 5u);
+  EXPECT_EQ(overwrite.front().user, 6u);
+}
+
 TEST(TransmitQueue, OverflowErrorLeavesTheQueueUnchanged) {
   TransmitQueue q({QueueOrder::priority, 1, OverflowPolicy::error});
   q.push(frame(0x300), TimePoint{});

@@ -88,7 +88,10 @@ class NetworkInterface {
 
   /// Protocol layer: queues a complete frame. Throws vecusim::Error (bad_value) for an
   /// invalid frame, an FD frame on a classical bus, or a device of another layer.
-  TransmitQueue::Push add(const CanFrame& frame);
+  /// `user` is the sender's tag of the frame: it comes back in the Transmission, to every
+  /// receiver and in the confirmation; `removed_user` receives the tag of a frame the queue
+  /// let go of unsent (this one when dropped, an older one dropped or replaced), else 0.
+  TransmitQueue::Push add(const CanFrame& frame, std::uint64_t user = 0, std::uint64_t* removed_user = nullptr);
 
   /// Functional layer: queues `payload` as a frame with identifier `id`, in the format of
   /// DeviceOptions (fd, brs). An FD payload whose length has no DLC is padded with zeros to
@@ -107,7 +110,7 @@ class NetworkInterface {
   friend class CanBus;
   NetworkInterface(CanBus& bus, std::string name, NodeIndex index, DeviceOptions options);
   bool accepts(CanId id) const noexcept;
-  TransmitQueue::Push enqueue(const CanFrame& frame);
+  TransmitQueue::Push enqueue(const CanFrame& frame, std::uint64_t user = 0, std::uint64_t* removed_user = nullptr);
 
   CanBus* bus_;
   std::string name_;

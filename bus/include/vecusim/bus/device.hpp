@@ -26,6 +26,7 @@
 
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,10 @@ struct Transmission {
   TimePoint end;                ///< end of intermission; delivery and confirmation time
   FrameBits bits;
   std::uint32_t attempts = 0;  ///< arbitrations it took part in, the won one included
+  /// The sender's tag of the frame (NetworkInterface::add, FrameSource), as SIL Kit's user
+  /// context, but given to the receivers too: the vECU host carries the exact values of a
+  /// quantized frame's signals this way.
+  std::uint64_t user = 0;
 
   Duration response_time() const noexcept { return end - queued; }
   Duration queueing_delay() const noexcept { return arbitration_start - queued; }
@@ -116,15 +121,23 @@ struct PduHandler {
 };
 
 /// Driver layer: fills `frame` (and `queued`, preset to now, if the device knows when the
-/// frame was queued in its own queue) with a frame that fits `selector`, or returns false.
+/// frame was queued in its own queue; `user`, preset to 0, with the frame's tag) with a frame
+/// that fits `selector`, or returns false.
 struct FrameSource {
-  bool (*function)(void* context, MessageSelector selector, CanFrame& frame, TimePoint& queued) = nullptr;
+  bool (*function)(void* context, MessageSelector selector, CanFrame& frame, TimePoint& queued,
+                   std::uint64_t& user) = nullptr;
   void* context = nullptr;
 
   explicit operator bool() const noexcept { return function != nullptr; }
+  /// A method (selector, frame, queued) or (selector, frame, queued, user).
   template <auto Method, class T>
   static FrameSource member(T* object) noexcept {
-    return {[](void* c, MessageSelector s, CanFrame& f, TimePoint& q) { return (static_cast<T*>(c)->*Method)(s, f, q); },
+    return {[](void* c, MessageSelector s, CanFrame& f, TimePoint& q, std::uint64_t& u) {
+              if constexpr (std::is_invocable_v<decltype(Method), T*, MessageSelector, CanFrame&, TimePoint&, std::uint64_t&>)
+                return (static_cast<T*>(c)->*Method)(s, f, q, u);
+              else
+                return (static_cast<T*>(c)->*Method)(s, f, q);
+            },
             object};
   }
 };

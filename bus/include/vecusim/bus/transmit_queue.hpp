@@ -46,6 +46,7 @@ struct QueuedFrame {
   std::uint32_t attempts = 0;  ///< arbitrations taken part in so far (kept by the MAC)
   std::uint64_t joined = 0;    ///< MAC bookkeeping: arbitration count when it became the candidate
   bool candidate = false;      ///< MAC bookkeeping: it is the frame the MAC offers
+  std::uint64_t user = 0;      ///< the sender's tag of the frame (NetworkInterface::add)
 };
 
 class TransmitQueue {
@@ -67,6 +68,9 @@ class TransmitQueue {
   /// (model_failed) and the queue is unchanged. `dropped` receives the identifier of the
   /// frame that was dropped (the oldest for dropped_oldest, the new one for dropped_newest).
   Push push(const CanFrame& frame, TimePoint queued, CanId* dropped = nullptr);
+  /// The same, for a frame with the sender's tag `user`; `removed_user` receives the tag of
+  /// the frame the queue let go of unsent (dropped or replaced), 0 when there is none.
+  Push push(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user);
 
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
