@@ -44,11 +44,17 @@ Switches find_switches(const Scenario& scenario) {
   return s;
 }
 
-std::vector<std::string> variant(const Switches& s, bool ideal_bus, bool full_resolution,
+// Quantization off is exact_values: the frames keep their configured layout, so the bus's
+// timing (frame lengths, stuff bits) is that of the configured run, and the receivers get
+// the exact values beside the frames.
+std::vector<std::string> variant(const Switches& s, bool ideal_bus, bool exact_values,
                                  const std::vector<std::string>& base) {
   std::vector<std::string> o = base;
   for (const auto& b : s.buses) o.push_back(fmt::format("bus.{}.timing={}", b, ideal_bus ? "ideal" : "exact"));
-  for (const auto& v : s.vecus) o.push_back(fmt::format("vecu.{}.full_resolution={}", v, full_resolution));
+  for (const auto& v : s.vecus) {
+    o.push_back(fmt::format("vecu.{}.full_resolution=false", v));
+    o.push_back(fmt::format("vecu.{}.exact_values={}", v, exact_values));
+  }
   return o;
 }
 
@@ -70,7 +76,7 @@ void add_attribute_commands(CLI::App& app) {
                                           : std::filesystem::path(args->out);
     struct Variant {
       const char* name;
-      bool ideal_bus, full_resolution;
+      bool ideal_bus, exact_values;
     };
     const Variant variants[] = {{"ideal", true, true}, {"quantization", true, false}, {"timing", false, true},
                                 {"both", false, false}};
@@ -78,7 +84,7 @@ void add_attribute_commands(CLI::App& app) {
       RunRequest request;
       request.scenario = args->scenario;
       request.out = out / v.name;
-      request.overrides = variant(switches, v.ideal_bus, v.full_resolution, args->overrides);
+      request.overrides = variant(switches, v.ideal_bus, v.exact_values, args->overrides);
       const RunOutcome outcome = run_scenario(request);
       if (!outcome.ok) throw CommandFailed(1, fmt::format("variant '{}' failed: {}", v.name, outcome.message));
       fmt::print("{:<13} {}  trace hash {}\n", v.name, outcome.out.string(), outcome.trace_hash);

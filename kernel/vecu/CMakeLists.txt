@@ -3,6 +3,7 @@
 # through Com onto a virtual CAN bus, and reads the [[vecu]] scenario section.
 add_library(vecusim_vecu
   src/can_controller.cpp
+  src/exact_values.cpp
   src/host_api.cpp
   src/plugin_library.cpp
   src/plugin_search.cpp

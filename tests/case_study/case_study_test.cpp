@@ -17,7 +17,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -133,6 +135,23 @@ TEST(CaseStudyAttribution, TheDeviationIsQuantizationNotBusTiming) {
     EXPECT_EQ(s["rms_deviation"]["timing"], 0.0) << name;
     EXPECT_DOUBLE_EQ(s["share"]["quantization"].get<double>(), 1.0) << name;
   }
+  // The timing variant sends the configured frames (the 2-byte layout, exact values beside
+  // them), so its bus carries what the configured run's does: as many frames, each as long.
+  const auto column = [&](const char* variant, int index) {
+    std::istringstream lines(read_file(dir / variant / "can_frames.csv"));
+    std::vector<std::string> out;
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream fields(line);
+      std::string field;
+      for (int i = 0; i <= index; ++i) std::getline(fields, field, ',');
+      out.push_back(field);
+    }
+    return out;
+  };
+  const auto dlc = column("timing", 6);
+  ASSERT_EQ(dlc.size(), 1u + 10'000u);  // the header, a frame per macro step
+  EXPECT_EQ(dlc, column("both", 6));
+  EXPECT_EQ(std::count(dlc.begin(), dlc.end(), "2"), 10'000);
 }
 
 }  // namespace

@@ -19,9 +19,11 @@ vecusim_add_test(vecu_host_tests
     scenario_keys_test.cpp
     category_equivalence_test.cpp
     coupling_test.cpp
+    exact_values_test.cpp
   LIBS vecusim::vecu vecusim::plants vecusim::bus
   LABEL integration)
 target_compile_definitions(vecu_host_tests PRIVATE ${vecu_test_definitions})
+target_include_directories(vecu_host_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel/vecu/src)
 add_dependencies(vecu_host_tests vecu_test_plugins hello_vecu recuperation_control brake_actuation)
 
 # Replaces the global operator new to count allocations: an executable of its own.

@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include "exact_values.hpp"
 #include "vecu_test_support.hpp"
+#include "vecusim/bus/can_bus_component.hpp"
 
 namespace vecusim::vecu {
 namespace {
@@ -188,6 +190,48 @@ TEST_F(CategoryEquivalence, SixteenBitsAtPointTwoNewtonMetresDiffer) {
   const double d = max_difference(*mil_, sil_trace, &where, "ego.brake_torque_");
   EXPECT_GT(d, 0.0);
   EXPECT_LT(d, 1.0) << where;
+}
+
+TEST_F(CategoryEquivalence, ExactValuesBesideAScaledLayoutAreIdenticalToCategoryOne) {
+  // exact_values: the frame keeps its 16-bit layout (2 bytes on the wire), the exact value
+  // travels beside it; with an ideal bus and at 500 kbit/s alike the vehicle does what it
+  // does in category 1, bit for bit.
+  for (const char* timing : {"ideal", "exact"}) {
+    const VehicleTrace sil_trace = run(sil(timing, sixteen_bits, 2, "exact_values = true\n"));
+    EXPECT_TRUE(bitwise_equal(*mil_, sil_trace)) << timing;
+  }
+}
+
+TEST_F(CategoryEquivalence, ExactValuesAreReleasedOnceTheFrameIsConfirmed) {
+  auto system = build(sil("exact", sixteen_bits, 2, "exact_values = true\n"));
+  auto* chassis = dynamic_cast<bus::CanBusComponent*>(system->find("chassis"));
+  ASSERT_NE(chassis, nullptr);
+  system->run_until(at(std::chrono::milliseconds(500)) + std::chrono::microseconds(500));
+  EXPECT_GT(chassis->bus().frames(), 400u);
+  EXPECT_EQ(chassis->shared<ExactValueStore>().size(), 0u);  // between frames: none waits
+}
+
+TEST_F(CategoryEquivalence, ExactValuesReachTheReceiverAtTheDriverLayerToo) {
+  // The driver layer's own queue keeps a copy of the values until the MAC takes the frame.
+  std::string text = sil("exact", sixteen_bits, 2, "exact_values = true\n");
+  const std::string can = "[[vecu.can]]\nbus = \"chassis\"\n";
+  for (auto at = text.find(can); at != std::string::npos; at = text.find(can, at + 1))
+    text.insert(at + can.size(), "layer = \"driver\"\n");
+  ASSERT_NE(text.find("layer = \"driver\""), std::string::npos);
+  EXPECT_TRUE(bitwise_equal(*mil_, run(text)));
+}
+
+TEST_F(CategoryEquivalence, ExactValuesNeedBothSides) {
+  // A receiver without exact_values decodes the 16 bits; a sender without it sends none.
+  const VehicleTrace quantized = run(sil("ideal", sixteen_bits, 2));
+  const std::string exact = "exact_values = true\n";
+  const auto one_side = [&](bool sender) {
+    return case_study(2, pdu("tx", "friction_torque_demand_nm", sixteen_bits, 2, sender ? exact : ""),
+                      pdu("rx", "friction_torque_demand_nm", sixteen_bits, 2, sender ? "" : exact), bus("ideal"));
+  };
+  EXPECT_TRUE(bitwise_equal(quantized, run(one_side(true))));
+  EXPECT_TRUE(bitwise_equal(quantized, run(one_side(false))));
+  EXPECT_FALSE(bitwise_equal(quantized, *mil_));
 }
 
 }  // namespace

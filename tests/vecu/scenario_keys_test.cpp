@@ -67,6 +67,15 @@ TEST(ScenarioKeys, CategoryTwoKeysInCategoryOne) {
             "port is a kernel signal)");
 }
 
+TEST(ScenarioKeys, ExactValuesAreForCategoryTwoAndExcludeFullResolution) {
+  EXPECT_EQ(build_error(hello("exact_values = true\n")),
+            "test.toml:7:16: error: [[vecu]] 'h': 'exact_values' only applies to category = 2 (in category 1 every "
+            "port is a kernel signal)");
+  EXPECT_EQ(build_error(hello("category = 2\nfull_resolution = true\nexact_values = true\n")),
+            "test.toml:9:16: error: [[vecu]] 'h': 'exact_values' excludes full_resolution (one changes the frames, the "
+            "other keeps them as configured)");
+}
+
 TEST(ScenarioKeys, ChannelKindMustFitThePort) {
   EXPECT_EQ(build_error(hello("category = 2\n[vecu.io.y]\nkind = \"adc\"\n")),
             "test.toml:9:8: error: [[vecu]] 'h'.io.y: 'kind' is 'adc', which needs a real input port; 'y' is a real output");

@@ -1,6 +1,7 @@
 #include "can_interface.hpp"
 
 #include <cstdio>
+#include <cstring>
 
 #include "vecu/error.hpp"
 
@@ -33,6 +34,14 @@ bool DriverQueue::push(const Vecu_CanFrame& frame, Duration queued) {
   for (Entry& e : entries_)
     if (e.seq == 0) {
       e.frame = frame;
+      // The values the frame points to change with the next send of its PDU: keep a copy.
+      if (frame.struct_size >= sizeof(Vecu_CanFrame) && frame.exact != nullptr) {
+        e.exact.assign(frame.exact, frame.exact + frame.exact_count);
+        e.frame.exact = e.exact.data();
+      } else {
+        e.exact.clear();
+        if (frame.struct_size >= sizeof(Vecu_CanFrame)) e.frame.exact_count = 0;
+      }
       e.queued = queued;
       e.seq = next_seq_++;
       ++used_;
@@ -72,7 +81,14 @@ bool DriverQueue::take(const Vecu_CanSelector& selector, Vecu_CanFrame& frame, D
     }
   }
   if (best == nullptr) return false;
-  frame = best->frame;
+  // The caller's frame may be an earlier SDK's, without the exact values: fill only its size.
+  const std::uint32_t room = frame.struct_size;
+  if (room >= sizeof(Vecu_CanFrame)) {
+    frame = best->frame;
+  } else {
+    std::memcpy(&frame, &best->frame, VECU_CAN_FRAME_BASE_SIZE);
+    frame.struct_size = room;
+  }
   queued = best->queued;
   best->seq = 0;
   --used_;

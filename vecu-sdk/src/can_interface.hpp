@@ -35,6 +35,7 @@ class DriverQueue {
  private:
   struct Entry {
     Vecu_CanFrame frame;
+    std::vector<Vecu_ExactValue> exact;  // a copy of what frame.exact pointed to
     Duration queued;
     std::uint64_t seq = 0;  // 0 = free
   };

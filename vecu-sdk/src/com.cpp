@@ -140,7 +140,10 @@ void Com::init(const Vecu_InitArgs& args, std::span<const ComPortLink> ports, Ca
     s.layout.is_signed = c.is_signed != 0;
     s.layout.factor = c.factor;
     s.layout.offset = c.offset;
+    if (c.encoding > VECU_ENCODING_SCALED_EXACT)
+      config_error("port '" + port.name + "' in PDU '" + pdu.name + "': unknown encoding " + std::to_string(c.encoding));
     s.layout.encoding = c.encoding == VECU_ENCODING_DOUBLE ? com::Encoding::full_resolution : com::Encoding::scaled;
+    s.exact = c.encoding == VECU_ENCODING_SCALED_EXACT;
     if (s.layout.encoding == com::Encoding::full_resolution && port.type != VECU_TYPE_REAL)
       config_error("port '" + port.name + "': full resolution needs a real port");
     if (const std::string why = com::check(s.layout, pdu.length); !why.empty())
@@ -159,6 +162,7 @@ void Com::init(const Vecu_InitArgs& args, std::span<const ComPortLink> ports, Ca
     s.has_substitute = c.has_substitute != 0;
     s.substitute = c.substitute_bits;
     if (tx) s.last_raw = raw_of(s);
+    if (tx && s.exact) pdu.exact.push_back({c.start_bit, 0, 0});
     if (!tx && carried[c.port] > 0) config_error("port '" + port.name + "' is received in two PDUs");
     ++carried[c.port];
     pdu.signals.push_back(s);
@@ -182,10 +186,14 @@ std::uint64_t Com::raw_of(const Signal& s) const noexcept {
 void Com::transmit(Pdu& pdu, Duration now) {
   std::span<std::uint8_t> payload(pdu.frame.data, pdu.length);
   std::fill(std::begin(pdu.frame.data), std::end(pdu.frame.data), std::uint8_t{0});
+  std::size_t k = 0;
   for (Signal& s : pdu.signals) {
     s.last_raw = raw_of(s);
     com::insert_raw(payload, s.layout, s.last_raw);
+    if (s.exact) pdu.exact[k++].bits = *s.tx_source;
   }
+  pdu.frame.exact_count = static_cast<std::uint32_t>(pdu.exact.size());
+  pdu.frame.exact = pdu.exact.empty() ? nullptr : pdu.exact.data();
   can_->transmit(pdu.controller, pdu.frame, now);
 }
 
@@ -223,7 +231,19 @@ void Com::rx_indication(std::uint32_t controller, const Vecu_CanFrame& frame, Du
   Pdu& p = pdus_[k->pdu];
   if (frame_length(frame) < p.length) return;  // too short to carry the PDU
   const std::span<const std::uint8_t> payload(frame.data, p.length);
+  const std::span<const Vecu_ExactValue> exact =
+      frame.struct_size >= sizeof(Vecu_CanFrame) && frame.exact != nullptr
+          ? std::span<const Vecu_ExactValue>(frame.exact, frame.exact_count)
+          : std::span<const Vecu_ExactValue>();
   for (const Signal& s : p.signals) {
+    if (s.exact) {
+      const auto it = std::find_if(exact.begin(), exact.end(),
+                                   [&](const Vecu_ExactValue& v) { return v.start_bit == s.layout.start_bit; });
+      if (it != exact.end()) {
+        *s.rx_target = it->bits;
+        continue;
+      }
+    }
     const std::uint64_t raw = com::extract_raw(payload, s.layout);
     *s.rx_target = s.layout.encoding == com::Encoding::full_resolution ? raw : port_bits(s.type, com::from_raw(s.layout, raw));
   }

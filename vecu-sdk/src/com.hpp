@@ -7,7 +7,10 @@
 //   mixed      both.
 // Every transmission packs the current values of all the PDU's signals.
 // Reception: a frame of an rx PDU updates its signals' ports at once, so the next task that
-// starts reads the new values. Deadline monitoring: when an rx PDU with a timeout has not
+// starts reads the new values.
+// Exact values (VECU_ENCODING_SCALED_EXACT): such a signal is sent scaled as usual, and its
+// port's exact value goes beside the frame; a received one takes the exact value when the
+// frame brings one at its start bit, else the decoded value. Deadline monitoring: when an rx PDU with a timeout has not
 // been received for `timeout` (from the start, or from its last reception), the signals that
 // have a substitute value get it; it is detected by the Com main function, whose period is
 // the greatest common divisor of every tx period and offset and every rx timeout.
@@ -60,6 +63,7 @@ class Com {
     std::uint64_t* rx_target = nullptr;
     const std::uint64_t* tx_source = nullptr;
     std::uint64_t last_raw = 0;  // tx: the raw value last sent
+    bool exact = false;          // VECU_ENCODING_SCALED_EXACT
     bool has_substitute = false;
     std::uint64_t substitute = 0;
   };
@@ -70,6 +74,7 @@ class Com {
     std::uint32_t tx_mode = VECU_TX_PERIODIC;
     std::uint32_t length = 0;
     Vecu_CanFrame frame{};  // identifier, flags and DLC fixed; payload rebuilt per send
+    std::vector<Vecu_ExactValue> exact;  // tx: the exact values of the last send (frame.exact)
     Duration period{0}, offset{0}, timeout{0};
     Duration next_tx{0};
     Duration last_rx{0};

@@ -58,6 +58,7 @@ void CanController::attach(bus::CanBusComponent& bus, const std::vector<bus::Can
     o.selector.id = {settings_.selector_id, settings_.selector_extended};
   }
   fd_ = bus.bus().config().fd;
+  exact_ = &bus.shared<ExactValueStore>();
   nic_ = &bus.attach(host_->vecu_name, std::move(o));
 }
 
@@ -67,12 +68,16 @@ Vecu_Status CanController::write(const Vecu_CanFrame& frame, std::string& why) {
                       settings_.bus);
     return VECU_E_STATE;
   }
-  if (frame.struct_size < sizeof(Vecu_CanFrame)) {
-    why = "can_write: the frame's struct_size is smaller than the host's";
+  if (frame.struct_size < VECU_CAN_FRAME_BASE_SIZE) {
+    why = "can_write: the frame's struct_size is smaller than any SDK's";
     return VECU_E_PARAM;
   }
   try {
-    const auto result = nic_->add(from_abi(frame));
+    const bus::CanFrame wire = from_abi(frame);  // checks the frame before its values are kept
+    const std::uint64_t tag = keep_exact(frame);
+    std::uint64_t removed = 0;
+    const auto result = nic_->add(wire, tag, &removed);
+    exact_->release(removed);
     if (result == bus::TransmitQueue::Push::dropped_newest || result == bus::TransmitQueue::Push::dropped_oldest) {
       ++dropped_;
       why = fmt::format("can_write: the transmit queue on '{}' is full", settings_.bus);
@@ -101,19 +106,31 @@ void CanController::plugin_failed(const char* what, Vecu_Status status) const {
   throw Error::in_component(host_->vecu_name, host_->ctx->now(), fmt::format("{} on '{}': {}", what, settings_.bus, text));
 }
 
+std::uint64_t CanController::keep_exact(const Vecu_CanFrame& frame) {
+  if (frame.struct_size < sizeof(Vecu_CanFrame) || frame.exact_count == 0 || frame.exact == nullptr) return 0;
+  return exact_->put({frame.exact, frame.exact_count});
+}
+
 void CanController::on_receive(const bus::Transmission& t) {
-  const Vecu_CanFrame frame = to_abi(t.frame);
+  Vecu_CanFrame frame = to_abi(t.frame);
+  if (t.user != 0) {
+    const auto values = exact_->find(t.user);
+    frame.exact_count = static_cast<std::uint32_t>(values.size());
+    frame.exact = values.empty() ? nullptr : values.data();
+  }
   const Vecu_Status s = api_->rx_indication(instance_, index_, &frame, t.end.time_since_epoch().count());
   if (s != VECU_OK) plugin_failed("rx indication", s);
 }
 
 void CanController::on_confirm(const bus::Transmission& t) {
+  exact_->release(t.user);  // every receiver has had the frame
   const Vecu_CanFrame frame = to_abi(t.frame);
   const Vecu_Status s = api_->tx_confirmation(instance_, index_, &frame, t.end.time_since_epoch().count());
   if (s != VECU_OK) plugin_failed("tx confirmation", s);
 }
 
-bool CanController::next_frame(bus::MessageSelector selector, bus::CanFrame& frame, TimePoint& queued) {
+bool CanController::next_frame(bus::MessageSelector selector, bus::CanFrame& frame, TimePoint& queued,
+                               std::uint64_t& user) {
   constexpr std::uint32_t kinds[] = {VECU_SELECT_ANY, VECU_SELECT_ID, VECU_SELECT_HIGHEST, VECU_SELECT_LOWEST};
   const Vecu_CanSelector s{sizeof(Vecu_CanSelector), kinds[static_cast<int>(selector.kind)], selector.id.value,
                            selector.id.extended ? VECU_CAN_EXTENDED : 0u};
@@ -126,6 +143,7 @@ bool CanController::next_frame(bus::MessageSelector selector, bus::CanFrame& fra
   if (available == 0) return false;
   frame = from_abi(out);
   queued = TimePoint{Duration{when}};
+  user = keep_exact(out);
   return true;
 }
 

@@ -6,6 +6,8 @@
 // Receptions (only the identifiers of the vECU's rx PDUs pass the acceptance filters) and
 // confirmations go to the plug-in as rx_indication / tx_confirmation, at the frame's end.
 // A failure of the plug-in in one of these stops the run, naming the vECU.
+// Exact values (VECU_ENCODING_SCALED_EXACT) of a sent frame go into the bus's
+// ExactValueStore under the frame's tag; receivers get them with the frame.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include <vecu/abi.h>
 
 #include "vecusim/bus/can_bus_component.hpp"
+#include "exact_values.hpp"
 #include "vecusim/vecu/vecu_config.hpp"
 
 namespace vecusim::vecu {
@@ -48,7 +51,8 @@ class CanController {
  private:
   void on_receive(const bus::Transmission& t);
   void on_confirm(const bus::Transmission& t);
-  bool next_frame(bus::MessageSelector selector, bus::CanFrame& frame, TimePoint& queued);
+  bool next_frame(bus::MessageSelector selector, bus::CanFrame& frame, TimePoint& queued, std::uint64_t& user);
+  std::uint64_t keep_exact(const Vecu_CanFrame& frame);
   [[noreturn]] void plugin_failed(const char* what, Vecu_Status status) const;
 
   HostState* host_;
@@ -57,6 +61,7 @@ class CanController {
   const Vecu_PluginApi* api_ = nullptr;
   Vecu_Instance* instance_ = nullptr;
   bus::NetworkInterface* nic_ = nullptr;
+  ExactValueStore* exact_ = nullptr;  // the bus's
   bool fd_ = false;
   std::uint64_t dropped_ = 0;
 };

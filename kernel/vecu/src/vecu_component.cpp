@@ -177,7 +177,7 @@ void VecuComponent::init_plugin(ComponentContext& ctx) {
       g.struct_size = sizeof(Vecu_ComSignal);
       g.pdu = i;
       g.port = s.port;
-      g.encoding = s.full_resolution ? VECU_ENCODING_DOUBLE : VECU_ENCODING_SCALED;
+      g.encoding = s.full_resolution ? VECU_ENCODING_DOUBLE : s.exact ? VECU_ENCODING_SCALED_EXACT : VECU_ENCODING_SCALED;
       g.start_bit = s.start_bit;
       g.bit_length = s.length;
       g.byte_order = s.motorola ? VECU_ORDER_MOTOROLA : VECU_ORDER_INTEL;

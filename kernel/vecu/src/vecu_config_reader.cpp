@@ -351,16 +351,25 @@ VecuConfig read_vecu_config_with(const ConfigTable& entry, const PluginInterface
   read_runnables(entry, d, c);
   c.ports.assign(d.ports.size(), PortWiring{});
   if (c.category == 1) {
-    for (const char* key : {"io", "can", "pdu", "full_resolution"}) {
+    for (const char* key : {"io", "can", "pdu", "full_resolution", "exact_values"}) {
       entry.mark_used(key);
       if (entry.has(key)) entry.fail(key, "only applies to category = 2 (in category 1 every port is a kernel signal)");
     }
     return c;
   }
   const bool full_resolution = entry.get_or<bool>("full_resolution", false);
+  const bool exact_values = entry.get_or<bool>("exact_values", false);
+  if (full_resolution && exact_values)
+    entry.fail("exact_values", "excludes full_resolution (one changes the frames, the other keeps them as configured)");
   read_io(entry, d, c);
   read_can(entry, c, can_tables);
   read_pdus(entry, d, c, full_resolution, pdu_tables);
+  // exact_values = true: every scaled real Com signal keeps its place and bits on the wire,
+  // and its exact value travels beside the frame to receivers that have it set too.
+  if (exact_values)
+    for (PduSettings& p : c.pdus)
+      for (ComSignalSettings& s : p.signals)
+        if (!s.full_resolution && d.ports[s.port].type == SignalType::real) s.exact = true;
   return c;
 }
 

@@ -135,6 +135,13 @@ typedef struct Vecu_ParamDecl {
 #define VECU_CAN_RTR 0x8u      /* remote frame (classical) */
 #define VECU_CAN_ESI 0x10u     /* error state indicator (CAN FD) */
 
+/* The exact value of a signal that a frame carries quantized (VECU_ENCODING_SCALED_EXACT). */
+typedef struct Vecu_ExactValue {
+  uint32_t start_bit; /* the signal's start bit in the PDU: how a receiver finds its own signal */
+  uint32_t reserved;
+  uint64_t bits; /* the value bits, as described at VECU_TYPE_* */
+} Vecu_ExactValue;
+
 typedef struct Vecu_CanFrame {
   uint32_t struct_size;
   uint32_t id;    /* 11 or 29 bits */
@@ -142,7 +149,17 @@ typedef struct Vecu_CanFrame {
   uint8_t dlc;    /* 0..15; classical 9..15 carry 8 bytes, CAN FD maps to 12..64 */
   uint8_t reserved[3];
   uint8_t data[64];
+  /* From here on only when struct_size is sizeof(Vecu_CanFrame); a frame of
+   * VECU_CAN_FRAME_BASE_SIZE bytes has no exact values. The exact values of the frame's
+   * VECU_ENCODING_SCALED_EXACT signals (exact_count of them, none when 0), valid during the
+   * call that passes the frame. They travel beside the frame, not on the wire. */
+  uint32_t exact_count;
+  uint32_t reserved2;
+  const Vecu_ExactValue* exact;
 } Vecu_CanFrame;
+
+/* The struct_size of a Vecu_CanFrame without the exact values (an earlier SDK's frame). */
+#define VECU_CAN_FRAME_BASE_SIZE 80u
 
 /* Which frame a driver-layer MAC asks for (get_next_message). */
 #define VECU_SELECT_ANY 0u     /* whatever the driver's queue gives first */
@@ -226,6 +243,11 @@ typedef struct Vecu_ComPdu {
 
 #define VECU_ENCODING_SCALED 0u /* raw = round((value - offset) / factor) in bit_length bits */
 #define VECU_ENCODING_DOUBLE 1u /* the real value's 64 IEEE 754 bits, no factor: full resolution */
+/* On the wire exactly as VECU_ENCODING_SCALED (same bits, same frame, same timing); the
+ * sender's exact value travels beside the frame (Vecu_CanFrame.exact) and a receiver whose
+ * signal has this encoding too takes it instead of the decoded value: the bus's timing
+ * without its quantization. A receiver without it, or a frame without the value, decodes. */
+#define VECU_ENCODING_SCALED_EXACT 2u
 
 #define VECU_ORDER_INTEL 0u    /* little endian: start_bit is the least significant bit */
 #define VECU_ORDER_MOTOROLA 1u /* big endian: start_bit is the most significant bit */

@@ -13,6 +13,7 @@
 //   [vecu.runnables.split]             # execution_time = "50us" or { distribution = ... }
 //   # category 2 only:
 //   full_resolution = false            # every real Com signal as its 64 double bits
+//   exact_values = false               # real Com signals scaled on the wire, exact beside it
 //   [vecu.io.<port>]                   # kind = "adc" | "dio" | "pwm" | "signal", bits, min, max
 //   [[vecu.can]]                       # bus, layer = "protocol" | "driver", selector, queue, queue_size
 //   [[vecu.pdu]]                       # name, bus, id, direction, length, tx_mode, period, offset,

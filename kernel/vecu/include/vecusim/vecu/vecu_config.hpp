@@ -55,6 +55,7 @@ struct CanControllerSettings {
 struct ComSignalSettings {
   std::uint32_t port = 0;
   bool full_resolution = false;  ///< the double's 64 bits, no factor
+  bool exact = false;            ///< scaled on the wire, the exact value beside the frame (exact_values)
   std::uint32_t start_bit = 0;
   std::uint32_t length = 1;
   bool motorola = false;
