@@ -24,6 +24,7 @@ void TraceHash::flush() const noexcept {
 }
 
 void TraceHash::append(const void* bytes, std::size_t size) noexcept {
+  if (size == 0) return;  // an empty item's bytes may be a null pointer, which memcpy must not get
   if (buffered_ + size > buffer_size) {
     flush();
     if (size > buffer_size) {  // a large item goes in directly
