@@ -73,8 +73,8 @@ Vecu_Status CanController::write(const Vecu_CanFrame& frame, std::string& why) {
     return VECU_E_PARAM;
   }
   try {
-    const bus::CanFrame wire = from_abi(frame);  // checks the frame before its values are kept
-    const std::uint64_t tag = keep_exact(frame);
+    const bus::CanFrame wire = from_abi(frame);
+    const std::uint64_t tag = keep_exact(frame);  // 0 when the frame brings no exact values
     std::uint64_t removed = 0;
     const auto result = nic_->add(wire, tag, &removed);
     exact_->release(removed);
