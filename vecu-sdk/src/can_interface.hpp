@@ -21,7 +21,7 @@
 namespace vecu::detail {
 
 /// The driver layer's own transmit queue. Storage is allocated once; push and take never
-/// allocate.
+/// allocate, except the first times an entry keeps a frame's exact values (exact_values).
 class DriverQueue {
  public:
   DriverQueue(std::uint32_t capacity, std::uint32_t order);
