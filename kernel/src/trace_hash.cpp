@@ -5,6 +5,11 @@
 
 #include <fmt/format.h>
 #include <xxhash.h>
+#if defined(__x86_64__) || defined(__i386__)
+// The library's dispatching update picks the widest vector unit the CPU has at run time
+// (SSE2, AVX2, AVX-512); the digest is the same on every path.
+#include <xxh_x86dispatch.h>
+#endif
 
 namespace vecusim {
 
