@@ -29,6 +29,13 @@ EventQueue::EventQueue() {
   now_.reserve(16);
 }
 
+// A free slot is in no bucket, so its link chains the free list.
+inline void EventQueue::release(std::uint32_t slot) noexcept {
+  slots_[slot].order = 0;
+  links_[slot].next = free_head_;
+  free_head_ = slot;
+}
+
 void EventQueue::recentre_small() noexcept {
   const std::uint32_t n = small_tail_ - small_head_;
   const std::uint32_t head = static_cast<std::uint32_t>(small_.size() - n) / 2;
@@ -44,7 +51,6 @@ void EventQueue::recentre_small() noexcept {
 [[gnu::always_inline]] inline void EventQueue::put_small(std::uint32_t slot) {
   // The common cases are an entry after every other (a periodic event) and one before every
   // other (the next frame end of a bus among periodic releases): both are a store at an end.
-  // Otherwise the shorter side of the insertion point moves by one.
   const Ranked r{links_[slot].time, slots_[slot].order, slot};
   if (small_head_ == small_tail_ || LaterKey{}(r, small_[small_tail_ - 1])) {
     if (small_tail_ == small_.size()) recentre_small();
@@ -56,6 +62,12 @@ void EventQueue::recentre_small() noexcept {
     small_[--small_head_] = r;
     return;
   }
+  insert_small(r);
+}
+
+// Out of line, so that the stores at an end above stay a short path without saved registers.
+void EventQueue::insert_small(const Ranked& r) noexcept {
+  // The shorter side of the insertion point moves by one.
   const auto first = small_.begin() + small_head_;
   const auto last = small_.begin() + small_tail_;
   const auto at = std::upper_bound(first, last, r, [](const Ranked& a, const Ranked& b) { return LaterKey{}(b, a); });
@@ -167,15 +179,11 @@ void EventQueue::put_now(std::uint32_t slot) {
 EventId EventQueue::push(TimePoint time, Phase phase, Callback callback, std::uint32_t owner) {
   assert(time.time_since_epoch().count() >= 0);
   const std::uint64_t seq = next_seq_++;
-  std::uint32_t slot;
-  if (free_slots_.empty()) {
-    slot = static_cast<std::uint32_t>(slots_.size());
-    slots_.emplace_back();
-    links_.emplace_back();
-  } else {
-    slot = free_slots_.back();
-    free_slots_.pop_back();
-  }
+  std::uint32_t slot = free_head_;
+  if (slot == none) [[unlikely]]
+    slot = new_slot();
+  else
+    free_head_ = links_[slot].next;
   Slot& s = slots_[slot];
   s.callback = callback;
   links_[slot].time = static_cast<std::uint64_t>(time.time_since_epoch().count());
@@ -183,15 +191,23 @@ EventId EventQueue::push(TimePoint time, Phase phase, Callback callback, std::ui
   s.owner = owner;
   s.cancelled = false;
   ++live_;
-  if (small_form_) {
-    if (small_tail_ - small_head_ < small_limit) {
-      put_small(slot);
-      return EventId{slot, seq};
-    }
-    to_radix_heap();
-  }
-  put(slot);
+  if (small_form_ && small_tail_ - small_head_ < small_limit) [[likely]]
+    put_small(slot);
+  else
+    put_large(slot);
   return EventId{slot, seq};
+}
+
+// The rarer paths of push(), out of line so that the common one saves no registers.
+std::uint32_t EventQueue::new_slot() {
+  slots_.emplace_back();
+  links_.emplace_back();
+  return static_cast<std::uint32_t>(slots_.size() - 1);
+}
+
+void EventQueue::put_large(std::uint32_t slot) {
+  if (small_form_) to_radix_heap();
+  put(slot);
 }
 
 bool EventQueue::cancel(EventId id) noexcept {
@@ -207,10 +223,6 @@ bool EventQueue::is_pending(EventId id) const noexcept {
   return s.order != 0 && (s.order & seq_mask) == (id.seq_ & seq_mask) && !s.cancelled;
 }
 
-void EventQueue::release(std::uint32_t slot) noexcept {
-  slots_[slot].order = 0;
-  free_slots_.push_back(slot);
-}
 
 const EventQueue::Ranked* EventQueue::settle() {
   if (small_form_) {
@@ -306,21 +318,40 @@ bool EventQueue::peek(TimePoint& time, Phase& phase) {
   return true;
 }
 
-bool EventQueue::pop_until(TimePoint limit, Event& out) {
-  const Ranked* front = settle();
-  if (front == nullptr) return false;
-  if (static_cast<std::int64_t>(front->time) > limit.time_since_epoch().count()) return false;
-  const std::uint32_t index = front->slot;
-  const Slot& slot = slots_[index];
-  out.time = TimePoint{Duration{static_cast<std::int64_t>(front->time)}};
+inline void EventQueue::take(const Ranked& front, Event& out) noexcept {
+  const Slot& slot = slots_[front.slot];
+  out.time = TimePoint{Duration{static_cast<std::int64_t>(front.time)}};
   out.phase = static_cast<Phase>(slot.order >> order_shift);
   out.seq = slot.order & seq_mask;
   out.owner = slot.owner;
   out.callback = slot.callback;
-  pop_front();
   --live_;
-  release(index);
-  if (!small_form_ && live_ <= small_return) to_small_array();
+  release(front.slot);
+}
+
+bool EventQueue::pop_until(TimePoint limit, Event& out) {
+  if (small_form_) {  // settle() and pop_front() of the small form, in one pass
+    for (; small_head_ < small_tail_; ++small_head_) {
+      const Ranked& front = small_[small_head_];
+      if (slots_[front.slot].cancelled) {
+        release(front.slot);
+        continue;
+      }
+      if (static_cast<std::int64_t>(front.time) > limit.time_since_epoch().count()) return false;
+      ++small_head_;
+      take(front, out);
+      return true;
+    }
+    small_head_ = small_tail_ = small_limit;
+    return false;
+  }
+  const Ranked* front = settle();
+  if (front == nullptr) return false;
+  if (static_cast<std::int64_t>(front->time) > limit.time_since_epoch().count()) return false;
+  const Ranked taken = *front;
+  pop_front();
+  take(taken, out);
+  if (live_ <= small_return) to_small_array();
   return true;
 }
 

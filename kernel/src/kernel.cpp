@@ -15,13 +15,10 @@ OwnerId Kernel::add_owner(std::string name) {
   return OwnerId{static_cast<std::uint32_t>(owners_.size() - 1)};
 }
 
-EventId Kernel::schedule_at(TimePoint time, Phase phase, Callback callback, OwnerId owner) {
-  if (time < now_ || (time == now_ && phase < phase_))
-    throw Error(errc::schedule_in_past,
-                fmt::format("{}: event at t={} in phase {} is before the current t={} in phase {}",
-                            owners_.at(owner.value), format(time), to_string(phase), format(now_),
-                            to_string(phase_)));
-  return queue_.push(time, phase, callback, owner.value);
+void Kernel::throw_in_past(TimePoint time, Phase phase, OwnerId owner) const {
+  throw Error(errc::schedule_in_past,
+              fmt::format("{}: event at t={} in phase {} is before the current t={} in phase {}",
+                          owners_.at(owner.value), format(time), to_string(phase), format(now_), to_string(phase_)));
 }
 
 Kernel::RunResult Kernel::run_until(TimePoint limit) {

@@ -96,6 +96,9 @@ class EventQueue {
 
   void put(std::uint32_t slot);
   void put_small(std::uint32_t slot);
+  void put_large(std::uint32_t slot);
+  std::uint32_t new_slot();
+  void insert_small(const Ranked& r) noexcept;
   void recentre_small() noexcept;
   void to_radix_heap();
   void to_small_array();
@@ -103,10 +106,11 @@ class EventQueue {
   const Ranked* settle();  // the earliest live entry (in early_ or now_), or null
   void pop_front() noexcept;
   void release(std::uint32_t slot) noexcept;
+  void take(const Ranked& front, Event& out) noexcept;  // copies out the entry, frees its slot
 
   std::vector<Slot> slots_;
   std::vector<Link> links_;  // parallel to slots_
-  std::vector<std::uint32_t> free_slots_;
+  std::uint32_t free_head_ = none;  // free slots, chained through links_[].next
   bool small_form_ = true;     // every entry is in small_ (and none in the radix heap)
   // The small form: entries [small_head_, small_tail_) ascending by (time, order), with room
   // on both sides (recentred when an end is reached).

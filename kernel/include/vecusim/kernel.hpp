@@ -46,7 +46,13 @@ class Kernel {
   OwnerId add_owner(std::string name);
   const std::string& owner_name(OwnerId owner) const { return owners_.at(owner.value); }
 
-  EventId schedule_at(TimePoint time, Phase phase, Callback callback, OwnerId owner = {});
+  /// Throws vecusim::Error (schedule_in_past) for a time, or a phase of this instant, that
+  /// has gone by.
+  EventId schedule_at(TimePoint time, Phase phase, Callback callback, OwnerId owner = {}) {
+    if (time < now_ || (time == now_ && phase < phase_)) [[unlikely]]
+      throw_in_past(time, phase, owner);
+    return queue_.push(time, phase, callback, owner.value);
+  }
   EventId schedule_in(Duration delay, Phase phase, Callback callback, OwnerId owner = {}) {
     return schedule_at(now_ + delay, phase, callback, owner);
   }
@@ -78,6 +84,7 @@ class Kernel {
 
  private:
   [[noreturn]] void rethrow_with_context(OwnerId owner);
+  [[noreturn]] void throw_in_past(TimePoint time, Phase phase, OwnerId owner) const;
 
   EventQueue queue_;
   TimePoint now_ = time_zero;
