@@ -66,27 +66,18 @@ void EventQueue::recentre_small() noexcept {
 }
 
 // Out of line, so that the stores at an end above stay a short path without saved registers.
+// The entry lies strictly between the first and the last; the entries on its side of the
+// middle move by one (a few at most for the usual inserts near an end).
 void EventQueue::insert_small(const Ranked& r) noexcept {
-  // The shorter side of the insertion point moves by one.
-  const auto first = small_.begin() + small_head_;
-  const auto last = small_.begin() + small_tail_;
-  const auto at = std::upper_bound(first, last, r, [](const Ranked& a, const Ranked& b) { return LaterKey{}(b, a); });
-  if (at - first < last - at && small_head_ > 0) {
-    std::copy(first, at, first - 1);
-    --small_head_;
-    *(at - 1) = r;
+  const std::uint32_t middle = (small_head_ + small_tail_) / 2;
+  if ((LaterKey{}(r, small_[middle]) && small_tail_ < small_.size()) || small_head_ == 0) {
+    std::uint32_t i = small_tail_++;
+    for (; LaterKey{}(small_[i - 1], r); --i) small_[i] = small_[i - 1];
+    small_[i] = r;
   } else {
-    if (small_tail_ == small_.size()) {
-      const std::uint32_t offset = static_cast<std::uint32_t>(at - first);
-      recentre_small();
-      const auto moved = small_.begin() + small_head_ + offset;
-      std::copy_backward(moved, small_.begin() + small_tail_, small_.begin() + small_tail_ + 1);
-      *moved = r;
-    } else {
-      std::copy_backward(at, last, last + 1);
-      *at = r;
-    }
-    ++small_tail_;
+    std::uint32_t i = --small_head_;
+    for (; LaterKey{}(r, small_[i + 1]); ++i) small_[i] = small_[i + 1];
+    small_[i] = r;
   }
 }
 

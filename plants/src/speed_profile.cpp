@@ -35,16 +35,14 @@ std::size_t SpeedProfile::segment(double t) const noexcept {
   return i;
 }
 
-double SpeedProfile::speed_mps(double t) const noexcept {
+double SpeedProfile::speed_before_end(double t) const noexcept {
   if (t <= t_.front()) return v_.front();
-  if (t >= t_.back()) return v_.back();
   const std::size_t i = segment(t);
   return v_[i] + (v_[i + 1] - v_[i]) * (t - t_[i]) / (t_[i + 1] - t_[i]);
 }
 
-double SpeedProfile::distance_m(double t) const noexcept {
+double SpeedProfile::distance_before_end(double t) const noexcept {
   if (t <= t_.front()) return distance_.front() + v_.front() * (t - t_.front());
-  if (t >= t_.back()) return distance_.back() + v_.back() * (t - t_.back());
   const std::size_t i = segment(t);
   return distance_[i] + 0.5 * (v_[i] + speed_mps(t)) * (t - t_[i]);
 }

@@ -16,12 +16,22 @@ class SpeedProfile {
   /// (errc::bad_value) otherwise.
   SpeedProfile(std::vector<double> time_s, std::vector<double> speed_mps);
 
-  double speed_mps(double t) const noexcept;
+  // After the last breakpoint (for a constant speed: always) inline, as traffic models ask
+  // every vehicle at every macro step.
+  double speed_mps(double t) const noexcept {
+    if (t >= t_.back()) return v_.back();
+    return speed_before_end(t);
+  }
   /// Distance travelled from t = 0 to `t` >= 0.
-  double distance_m(double t) const noexcept;
+  double distance_m(double t) const noexcept {
+    if (t >= t_.back()) return distance_.back() + v_.back() * (t - t_.back());
+    return distance_before_end(t);
+  }
 
  private:
   std::size_t segment(double t) const noexcept;  // last breakpoint <= t, or 0
+  double speed_before_end(double t) const noexcept;
+  double distance_before_end(double t) const noexcept;
 
   std::vector<double> t_;
   std::vector<double> v_;
