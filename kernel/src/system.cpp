@@ -171,7 +171,6 @@ void System::initialize(ResultFiles* results) {
   std::sort(sample_order_.begin(), sample_order_.end(), [&](std::uint32_t a, std::uint32_t b) {
     return signals_.info(SignalId{a}).name < signals_.info(SignalId{b}).name;
   });
-  sample_scratch_.resize(sample_order_.size());
 
   for (std::size_t i = 0; i < components_.size(); ++i)
     in_stage(*components_[i], kernel_.now(), [&] { components_[i]->initialize(*contexts_[i]); });
@@ -183,9 +182,7 @@ void System::initialize(ResultFiles* results) {
 void System::on_commit() {
   const TimePoint now = kernel_.now();
   signals_.commit();
-  const auto bits = signals_.all_bits();
-  for (std::size_t i = 0; i < sample_order_.size(); ++i) sample_scratch_[i] = bits[sample_order_[i]];
-  kernel_.trace().add(TraceHash::Tag::samples, now, std::as_bytes(std::span(sample_scratch_)));
+  kernel_.trace().add_gathered(TraceHash::Tag::samples, now, signals_.all_bits(), sample_order_);
   if (recorder_) {
     const Duration interval = options_.record.interval == Duration::zero() ? options_.macro_step : options_.record.interval;
     if (now.time_since_epoch() % interval == Duration::zero()) recorder_->sample(now);

@@ -1,5 +1,6 @@
 #include "vecusim/trace_hash.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <new>
 
@@ -53,6 +54,24 @@ void TraceHash::add(Tag tag, TimePoint time, std::span<const std::byte> bytes) n
                                  bytes.size()};
   append(head, sizeof head);
   append(bytes.data(), bytes.size());
+  ++items_;
+}
+
+void TraceHash::add_gathered(Tag tag, TimePoint time, std::span<const std::uint64_t> values,
+                             std::span<const std::uint32_t> order) noexcept {
+  const std::uint64_t head[3] = {static_cast<std::uint64_t>(tag), static_cast<std::uint64_t>(time.time_since_epoch().count()),
+                                 order.size() * sizeof(std::uint64_t)};
+  append(head, sizeof head);
+  std::size_t i = 0;
+  while (i < order.size()) {
+    if (buffered_ + sizeof(std::uint64_t) > buffer_size) flush();
+    // As many as fit in the buffer, then flush and go on.
+    const std::size_t n = std::min(order.size() - i, (buffer_size - buffered_) / sizeof(std::uint64_t));
+    std::byte* out = buffer_.get() + buffered_;
+    for (std::size_t k = 0; k < n; ++k) std::memcpy(out + k * sizeof(std::uint64_t), &values[order[i + k]], sizeof(std::uint64_t));
+    buffered_ += n * sizeof(std::uint64_t);
+    i += n;
+  }
   ++items_;
 }
 

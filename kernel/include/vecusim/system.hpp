@@ -100,7 +100,6 @@ class System {
   std::vector<Component*> stepped_;
   std::unique_ptr<SampleRecorder> recorder_;
   std::vector<std::uint32_t> sample_order_;   // slots by signal name, for the trace hash
-  std::vector<std::uint64_t> sample_scratch_;
   ResultFiles* results_ = nullptr;
   bool configured_ = false;
   bool initialized_ = false;

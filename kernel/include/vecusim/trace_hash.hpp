@@ -41,6 +41,10 @@ class TraceHash {
   void add(Tag tag, std::span<const std::byte> bytes) noexcept;
   /// An item that belongs to an instant: the time, then the bytes.
   void add(Tag tag, TimePoint time, std::span<const std::byte> bytes) noexcept;
+  /// The same item as add(tag, time, bytes) with bytes = values[order[0]], values[order[1]],
+  /// ...: gathered straight into the buffer, without a copy of its own.
+  void add_gathered(Tag tag, TimePoint time, std::span<const std::uint64_t> values,
+                    std::span<const std::uint32_t> order) noexcept;
   /// An observable event of a component: time, its name and a description.
   void record(TimePoint time, std::string_view source, std::string_view what) noexcept;
 
