@@ -60,16 +60,25 @@ HighwayTraffic::HighwayTraffic(const HighwayTrafficParams& p)
   validate(p_);
   profiles_.reserve(p_.vehicles.size());
   for (const TrafficVehicleParams& v : p_.vehicles) profiles_.push_back(profile_of(v));
+  // Scripted vehicles keep their lanes: who is in which lane is known from the start.
+  lane_begin_.push_back(0);
+  for (int lane = 0; lane < p_.lane_count; ++lane) {
+    for (std::uint32_t i = 0; i < p_.vehicles.size(); ++i)
+      if (p_.vehicles[i].lane == lane) lane_vehicles_.push_back(i);
+    lane_begin_.push_back(static_cast<std::uint32_t>(lane_vehicles_.size()));
+  }
   move_vehicles(0.0);
   report(0.0, 0.0, 0.0);
 }
 
 LaneNeighbours HighwayTraffic::neighbours(int lane, double ego_position_m) const noexcept {
   LaneNeighbours n;
+  if (lane < 0 || lane >= p_.lane_count) return n;
   const double ego_centre = ego_position_m - 0.5 * p_.ego_length_m;
-  for (std::size_t i = 0; i < position_.size(); ++i) {
+  const auto lane_index = static_cast<std::size_t>(lane);
+  for (std::uint32_t k = lane_begin_[lane_index]; k < lane_begin_[lane_index + 1]; ++k) {
+    const std::uint32_t i = lane_vehicles_[k];
     const TrafficVehicleParams& v = p_.vehicles[i];
-    if (v.lane != lane) continue;
     // Ahead or behind by the centres, so that a vehicle alongside belongs to one side and
     // shows there with a negative gap.
     if (position_[i] - 0.5 * v.length_m > ego_centre) {

@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,9 @@ class HighwayTraffic {
   std::vector<SpeedProfile> profiles_;
   std::vector<double> position_;
   std::vector<double> speed_;
+  // The vehicles of lane L, in index order: lane_vehicles_[lane_begin_[L] .. lane_begin_[L + 1]).
+  std::vector<std::uint32_t> lane_vehicles_;
+  std::vector<std::uint32_t> lane_begin_;
   int lane_;
   int target_;
   bool changing_ = false;
