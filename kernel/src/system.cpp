@@ -14,10 +14,8 @@ namespace vecusim {
 // ---- ComponentContext -------------------------------------------------------------------
 
 ComponentContext::ComponentContext(System& system, OwnerId owner, std::string component_name)
-    : system_(&system), owner_(owner), name_(std::move(component_name)) {}
+    : system_(&system), kernel_(&system.kernel_), owner_(owner), name_(std::move(component_name)) {}
 
-Kernel& ComponentContext::kernel() noexcept { return system_->kernel_; }
-TimePoint ComponentContext::now() const noexcept { return system_->kernel_.now(); }
 Duration ComponentContext::macro_step() const noexcept { return system_->options_.macro_step; }
 SignalStore& ComponentContext::signals() noexcept { return system_->signals_; }
 ResultFiles* ComponentContext::results() noexcept { return system_->results_; }
@@ -32,14 +30,6 @@ SignalId ComponentContext::add_port(std::string_view port, SignalType type, Port
 void ComponentContext::set_stepped() {
   for (std::size_t i = 0; i < system_->contexts_.size(); ++i)
     if (system_->contexts_[i].get() == this) system_->wants_step_[i] = true;
-}
-
-EventId ComponentContext::schedule_at(TimePoint time, Phase phase, Callback callback) {
-  return system_->kernel_.schedule_at(time, phase, callback, owner_);
-}
-
-EventId ComponentContext::schedule_in(Duration delay, Phase phase, Callback callback) {
-  return system_->kernel_.schedule_in(delay, phase, callback, owner_);
 }
 
 Component* ComponentContext::find(std::string_view component) const noexcept { return system_->find(component); }

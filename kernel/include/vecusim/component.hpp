@@ -34,8 +34,8 @@ class ComponentContext {
  public:
   ComponentContext(System& system, OwnerId owner, std::string component_name);
 
-  Kernel& kernel() noexcept;
-  TimePoint now() const noexcept;
+  Kernel& kernel() noexcept { return *kernel_; }
+  TimePoint now() const noexcept { return kernel_->now(); }
   Duration macro_step() const noexcept;
   const std::string& component_name() const noexcept { return name_; }
 
@@ -56,8 +56,12 @@ class ComponentContext {
   void set_stepped();
 
   /// Events attributed to this component (errors name it).
-  EventId schedule_at(TimePoint time, Phase phase, Callback callback);
-  EventId schedule_in(Duration delay, Phase phase, Callback callback);
+  EventId schedule_at(TimePoint time, Phase phase, Callback callback) {
+    return kernel_->schedule_at(time, phase, callback, owner_);
+  }
+  EventId schedule_in(Duration delay, Phase phase, Callback callback) {
+    return kernel_->schedule_in(delay, phase, callback, owner_);
+  }
   template <auto Method, class T>
   EventId schedule_at(TimePoint time, Phase phase, T* object, std::uint64_t arg = 0) {
     return schedule_at(time, phase, Callback::member<Method>(object, arg));
@@ -78,6 +82,7 @@ class ComponentContext {
 
  private:
   System* system_;
+  Kernel* kernel_;  // the system's, here so that the calls of every event are inline
   OwnerId owner_;
   std::string name_;
 };

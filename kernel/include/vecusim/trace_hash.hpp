@@ -14,7 +14,8 @@
 // Wall-clock times and file paths never go in. The function is XXH3-64 (libxxhash) of the
 // items one after another, each as its tag, (time,) size and bytes. Items are copied into a
 // buffer of a few kilobytes and hashed a buffer at a time: a frame or a sample row costs a
-// copy, not a call into the hash with its fixed cost.
+// copy, not a call into the hash with its fixed cost. On x86 the library's dispatching
+// update picks the widest vector unit at run time; the digest does not depend on it.
 #pragma once
 
 #include <cstddef>
