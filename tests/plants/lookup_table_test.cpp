@@ -1,5 +1,9 @@
 #include "vecusim/plants/lookup_table.hpp"
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "vecusim/error.hpp"
@@ -41,6 +45,39 @@ TEST(LookupTable, OnePointIsAConstant) {
   const LookupTable t({0.5}, {3.0});
   EXPECT_DOUBLE_EQ(t(-1.0), 3.0);
   EXPECT_DOUBLE_EQ(t(2.0), 3.0);
+}
+
+TEST(LookupTable, AnswersEveryPointAsAFreshTableDoesWhateverCameBefore) {
+  // A table remembers the segment of its last lookup; the values must not depend on it.
+  // Each point is looked up once after a walk over many others (rising, falling, on and
+  // next to breakpoints, outside the range) and once by a table that saw nothing before.
+  std::vector<double> even_x, even_y, uneven_x, uneven_y;
+  for (int i = 0; i <= 10; ++i) {
+    even_x.push_back(i / 10.0);
+    // Values whose interpolation to a segment's end is not exactly the next point, so that
+    // taking the neighbouring segment at a breakpoint would show.
+    even_y.push_back(300.0 + 13.37 * std::sqrt(i) + i / 3.0);
+    uneven_x.push_back(i * i / 100.0 + 0.0137 * i * (10 - i) / 10.0);
+    uneven_y.push_back(400.0 - std::cbrt(7.0 * i) + i * i / 7.0);
+  }
+  std::vector<double> points;
+  for (int i = -3; i <= 1003; ++i) points.push_back(i / 1000.0);
+  for (int i = 0; i <= 10; ++i) {
+    points.push_back(i / 10.0);
+    points.push_back(std::nextafter(i / 10.0, 2.0));
+    points.push_back(std::nextafter(i / 10.0, -1.0));
+    points.push_back(uneven_x[static_cast<std::size_t>(i)]);
+    points.push_back(std::nextafter(uneven_x[static_cast<std::size_t>(i)], 2.0));
+  }
+  for (int i = 1003; i >= -3; i -= 7) points.push_back(i / 1000.0 + 1e-7);
+
+  for (const auto& [x, y] : {std::pair{even_x, even_y}, std::pair{uneven_x, uneven_y}}) {
+    const LookupTable walked(x, y);
+    for (double p : points) {
+      const LookupTable fresh(x, y);
+      EXPECT_EQ(walked(p), fresh(p)) << "at " << p;
+    }
+  }
 }
 
 TEST(LookupTable, RefusesBadTables) {
