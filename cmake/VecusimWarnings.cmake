@@ -1,6 +1,6 @@
 # vecusim_warnings(target): the project's warning set, on every target it builds.
 add_library(vecusim_warnings INTERFACE)
-target_compile_options(vecusim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+target_compile_options(vecusim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>
                        $<$<BOOL:${VECUSIM_WERROR}>:-Werror>)
 if(VECUSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
