@@ -214,7 +214,6 @@ bool EventQueue::is_pending(EventId id) const noexcept {
   return s.order != 0 && (s.order & seq_mask) == (id.seq_ & seq_mask) && !s.cancelled;
 }
 
-
 const EventQueue::Ranked* EventQueue::settle() {
   if (small_form_) {
     for (; small_head_ < small_tail_; ++small_head_) {
