@@ -48,10 +48,10 @@ void EventQueue::recentre_small() noexcept {
   small_tail_ = head + n;
 }
 
-[[gnu::always_inline]] inline void EventQueue::put_small(std::uint32_t slot) {
+[[gnu::always_inline]] inline void EventQueue::put_small(std::uint64_t time, std::uint64_t order, std::uint32_t slot) {
   // The common cases are an entry after every other (a periodic event) and one before every
   // other (the next frame end of a bus among periodic releases): both are a store at an end.
-  const Ranked r{links_[slot].time, slots_[slot].order, slot};
+  const Ranked r{time, order, slot};
   if (small_head_ == small_tail_ || LaterKey{}(r, small_[small_tail_ - 1])) {
     if (small_tail_ == small_.size()) recentre_small();
     small_[small_tail_++] = r;
@@ -62,13 +62,14 @@ void EventQueue::recentre_small() noexcept {
     small_[--small_head_] = r;
     return;
   }
-  insert_small(r);
+  insert_small(time, order, slot);
 }
 
 // Out of line, so that the stores at an end above stay a short path without saved registers.
 // The entry lies strictly between the first and the last; the entries on its side of the
 // middle move by one (a few at most for the usual inserts near an end).
-void EventQueue::insert_small(const Ranked& r) noexcept {
+void EventQueue::insert_small(std::uint64_t time, std::uint64_t order, std::uint32_t slot) noexcept {
+  const Ranked r{time, order, slot};
   const std::uint32_t middle = (small_head_ + small_tail_) / 2;
   if ((LaterKey{}(r, small_[middle]) && small_tail_ < small_.size()) || small_head_ == 0) {
     std::uint32_t i = small_tail_++;
@@ -167,8 +168,8 @@ void EventQueue::put_now(std::uint32_t slot) {
   occupied_levels_ |= 1u << level;
 }
 
-EventId EventQueue::push(TimePoint time, Phase phase, Callback callback, std::uint32_t owner) {
-  assert(time.time_since_epoch().count() >= 0);
+EventId EventQueue::push_fields(std::uint64_t time, std::uint64_t phase_and_owner, Callback::Function function,
+                               void* context, std::uint64_t arg) {
   const std::uint64_t seq = next_seq_++;
   std::uint32_t slot = free_head_;
   if (slot == none) [[unlikely]]
@@ -176,14 +177,17 @@ EventId EventQueue::push(TimePoint time, Phase phase, Callback callback, std::ui
   else
     free_head_ = links_[slot].next;
   Slot& s = slots_[slot];
-  s.callback = callback;
-  links_[slot].time = static_cast<std::uint64_t>(time.time_since_epoch().count());
-  s.order = (static_cast<std::uint64_t>(phase) << order_shift) | (seq & seq_mask);
-  s.owner = owner;
+  s.callback.function = function;
+  s.callback.context = context;
+  s.callback.arg = arg;
+  links_[slot].time = time;
+  const std::uint64_t order = ((phase_and_owner >> 32) << order_shift) | (seq & seq_mask);
+  s.order = order;
+  s.owner = static_cast<std::uint32_t>(phase_and_owner);
   s.cancelled = false;
   ++live_;
   if (small_form_ && small_tail_ - small_head_ < small_limit) [[likely]]
-    put_small(slot);
+    put_small(time, order, slot);
   else
     put_large(slot);
   return EventId{slot, seq};

@@ -48,7 +48,8 @@ class EventId {
 /// argument. It is stored inside the event, so scheduling never allocates. Kernel offers
 /// typed helpers (member functions, lambdas) that build one.
 struct Callback {
-  void (*function)(void* context, std::uint64_t arg) = nullptr;
+  using Function = void (*)(void* context, std::uint64_t arg);
+  Function function = nullptr;
   void* context = nullptr;
   std::uint64_t arg = 0;
 

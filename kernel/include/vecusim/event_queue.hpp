@@ -30,6 +30,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
@@ -53,7 +54,14 @@ class EventQueue {
 
   /// Adds an event; `time` must not be negative. Never fails for lack of order; the kernel
   /// is the one that refuses events in the past.
-  EventId push(TimePoint time, Phase phase, Callback callback, std::uint32_t owner = 0);
+  EventId push(TimePoint time, Phase phase, Callback callback, std::uint32_t owner = 0) {
+    assert(time.time_since_epoch().count() >= 0);
+    // The fields go in registers: a 24-byte argument would be passed in memory, and reading
+    // it back with wider loads than the caller's stores defeats store forwarding.
+    return push_fields(static_cast<std::uint64_t>(time.time_since_epoch().count()),
+                       std::uint64_t{static_cast<std::uint8_t>(phase)} << 32 | owner, callback.function,
+                       callback.context, callback.arg);
+  }
 
   /// Cancels a pending event. False if it already ran, was cancelled, or never existed.
   bool cancel(EventId id) noexcept;
@@ -95,10 +103,12 @@ class EventQueue {
   static constexpr int digits = 256;  // values of a byte
 
   void put(std::uint32_t slot);
-  void put_small(std::uint32_t slot);
+  EventId push_fields(std::uint64_t time, std::uint64_t phase_and_owner, Callback::Function function, void* context,
+                      std::uint64_t arg);
+  void put_small(std::uint64_t time, std::uint64_t order, std::uint32_t slot);
   void put_large(std::uint32_t slot);
   std::uint32_t new_slot();
-  void insert_small(const Ranked& r) noexcept;
+  void insert_small(std::uint64_t time, std::uint64_t order, std::uint32_t slot) noexcept;
   void recentre_small() noexcept;
   void to_radix_heap();
   void to_small_array();
