@@ -52,12 +52,12 @@ void EvVehicle::set_inputs(const EvVehicleInputs& u) noexcept {
     clamped_brake_request_[w] = brakes_.clamp_request(static_cast<Wheel>(w), u.brake_torque_request_nm[w]);
 }
 
-EvVehicle::OperatingPoint EvVehicle::operating_point(double v, double soc) const noexcept {
+[[gnu::always_inline]] inline EvVehicle::OperatingPoint EvVehicle::operating_point(double v, double soc) const noexcept {
   const double wheel_speed = v * inverse_radius_;
   return {soc, wheel_speed, wheel_speed * gear_ratio_, battery_.open_circuit_voltage_v(soc)};
 }
 
-TorqueLimit EvVehicle::drive_limit(const OperatingPoint& o) const noexcept {
+[[gnu::always_inline]] inline TorqueLimit EvVehicle::drive_limit(const OperatingPoint& o) const noexcept {
   const double electrical = battery_.discharge_power_limit_w(o.ocv) - p_.battery.auxiliary_power_w;
   if (electrical <= 0.0) return {};  // nothing left for the motor
   const TorqueLimit motor = motor_.drive_limit(o.motor_speed);
@@ -66,7 +66,7 @@ TorqueLimit EvVehicle::drive_limit(const OperatingPoint& o) const noexcept {
           std::min(motor.power_w * p_.driveline.efficiency, electrical * electrical_to_wheel_)};
 }
 
-TorqueLimit EvVehicle::regen_limit(const OperatingPoint& o) const noexcept {
+[[gnu::always_inline]] inline TorqueLimit EvVehicle::regen_limit(const OperatingPoint& o) const noexcept {
   const TorqueLimit motor = motor_.regen_limit(o.motor_speed);
   // Recuperating, the wheels must supply the losses too: wheel power = motor power / eta_g.
   // The auxiliary load is not credited against the charge limit: it holds even if the
