@@ -25,3 +25,4 @@ add_library(vecusim_plants
 add_library(vecusim::plants ALIAS vecusim_plants)
 target_include_directories(vecusim_plants PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(vecusim_plants PUBLIC Eigen3::Eigen vecusim::kernel PRIVATE vecusim_warnings nlohmann_json::nlohmann_json)
+vecusim_lto_objects(vecusim_plants)

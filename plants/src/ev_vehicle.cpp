@@ -86,22 +86,26 @@ double EvVehicle::regen_torque_limit_nm(double v, double soc) const noexcept {
   return regen_limit(o).at(o.wheel_speed);
 }
 
-template <bool with_outputs>
-void EvVehicle::evaluate_into(const State& x, Evaluation& e) const noexcept {
-  const double v = std::max(x[StateIndex::speed], 0.0);
-  const OperatingPoint o = operating_point(v, std::clamp(x[StateIndex::soc], 0.0, 1.0));
+double EvVehicle::torque_request() const noexcept {
+  return std::max(u_.drive_torque_request_nm, 0.0) - std::max(u_.regen_torque_request_nm, 0.0);
+}
 
-  const double request = std::max(u_.drive_torque_request_nm, 0.0) - std::max(u_.regen_torque_request_nm, 0.0);
-  double wheel_torque;
-  double regen_available = 0.0;
-  if (request >= 0.0) {
-    wheel_torque = drive_limit(o).applied_to(request, o.wheel_speed);
-    if constexpr (with_outputs) regen_available = regen_limit(o).at(o.wheel_speed);
-  } else {
-    const TorqueLimit regen = regen_limit(o);
-    wheel_torque = -regen.applied_to(-request, o.wheel_speed);
-    if constexpr (with_outputs) regen_available = regen.at(o.wheel_speed);
-  }
+[[gnu::always_inline]] inline EvVehicle::StateTerms EvVehicle::state_terms(const State& x, bool driving,
+                                                                           bool both) const noexcept {
+  StateTerms s;
+  s.v = std::max(x[StateIndex::speed], 0.0);
+  s.o = operating_point(s.v, std::clamp(x[StateIndex::soc], 0.0, 1.0));
+  s.drive = driving || both ? drive_limit(s.o) : TorqueLimit{};
+  s.regen = !driving || both ? regen_limit(s.o) : TorqueLimit{};
+  return s;
+}
+
+template <bool with_outputs>
+void EvVehicle::evaluate_into(const State& x, const StateTerms& s, Evaluation& e) const noexcept {
+  const OperatingPoint& o = s.o;
+  const double request = torque_request();
+  const double wheel_torque =
+      request >= 0.0 ? s.drive.applied_to(request, o.wheel_speed) : -s.regen.applied_to(-request, o.wheel_speed);
   const double motor_torque =
       wheel_torque >= 0.0 ? wheel_torque * wheel_to_drive_shaft_ : wheel_torque * wheel_to_regen_shaft_;
   const double motor_power = motor_.electrical_power_w(motor_torque, o.motor_speed);
@@ -112,15 +116,15 @@ void EvVehicle::evaluate_into(const State& x, Evaluation& e) const noexcept {
     brake_torque += x[StateIndex::brake_fl + w];
     e.derivative[StateIndex::brake_fl + w] = brakes_.torque_rate(clamped_brake_request_[w], x[StateIndex::brake_fl + w]);
   }
-  e.derivative[StateIndex::position] = v;
-  e.derivative[StateIndex::speed] = dynamics_.acceleration_mps2(v, wheel_torque, brake_torque);
+  e.derivative[StateIndex::position] = s.v;
+  e.derivative[StateIndex::speed] = dynamics_.acceleration_mps2(s.v, wheel_torque, brake_torque);
   e.derivative[StateIndex::soc] = battery_.soc_rate_per_s(current);
   e.derivative[StateIndex::friction_energy] = brake_torque * o.wheel_speed;
   e.derivative[StateIndex::recuperated_energy] = std::max(-motor_power, 0.0);
   if constexpr (with_outputs) {
     e.motor_speed_radps = o.motor_speed;
     e.wheel_torque_nm = wheel_torque;
-    e.regen_available_nm = regen_available;
+    e.regen_available_nm = s.regen.at(o.wheel_speed);
     e.battery_current_a = current;
     e.battery_voltage_v = battery_.terminal_voltage_v(current, o.ocv);
   }
@@ -128,15 +132,22 @@ void EvVehicle::evaluate_into(const State& x, Evaluation& e) const noexcept {
 
 EvVehicle::Evaluation EvVehicle::evaluate(const State& x) const noexcept {
   Evaluation e;
-  evaluate_into<true>(x, e);
+  evaluate_into<true>(x, state_terms(x, true, true), e);
   return e;
 }
 
 void EvVehicle::step(double h) noexcept {
   const double substep = h / p_.substeps;
-  const auto derivative = [this](double, const State& x) {
+  const bool driving = torque_request() >= 0.0;
+  const State* first = &x_;  // the state terms_ belong to, until the first stage has used them
+  const auto derivative = [&](double, const State& x) {
     Evaluation e;
-    evaluate_into<false>(x, e);
+    if (&x == first) {
+      first = nullptr;
+      evaluate_into<false>(x, terms_, e);
+    } else {
+      evaluate_into<false>(x, state_terms(x, driving, false), e);
+    }
     return e.derivative;
   };
   for (int i = 0; i < p_.substeps; ++i) {
@@ -155,7 +166,9 @@ void EvVehicle::set_state(const State& x) noexcept {
 }
 
 void EvVehicle::update_outputs() noexcept {
-  const Evaluation e = evaluate(x_);
+  terms_ = state_terms(x_, true, true);
+  Evaluation e;
+  evaluate_into<true>(x_, terms_, e);
   y_.position_m = x_[StateIndex::position];
   y_.speed_mps = x_[StateIndex::speed];
   y_.acceleration_mps2 = e.derivative[StateIndex::speed];

@@ -125,9 +125,22 @@ class EvVehicle {
   /// Motor and battery limits together, at the wheels.
   TorqueLimit drive_limit(const OperatingPoint& o) const noexcept;
   TorqueLimit regen_limit(const OperatingPoint& o) const noexcept;
+  /// What an evaluation needs of the state alone: the speed (clamped at standstill), the
+  /// operating point and the limits. The output evaluation after a step computes them for
+  /// the state the next step starts from, and that step's first RK4 stage reuses them: the
+  /// table lookups and limits are then off the chain of dependent operations that runs
+  /// through the four stages.
+  struct StateTerms {
+    double v;
+    OperatingPoint o;
+    TorqueLimit drive;  // when driving (or for the outputs)
+    TorqueLimit regen;  // when braking (or for the outputs)
+  };
+  StateTerms state_terms(const State& x, bool driving, bool both) const noexcept;
   /// The derivative alone (RK4 stages) or with everything the outputs need.
   template <bool with_outputs>
-  void evaluate_into(const State& x, Evaluation& e) const noexcept;
+  void evaluate_into(const State& x, const StateTerms& s, Evaluation& e) const noexcept;
+  double torque_request() const noexcept;  // at the wheels: drive > 0, regen < 0
   void update_outputs() noexcept;
 
   EvVehicleParams p_;
@@ -147,6 +160,7 @@ class EvVehicle {
   WheelValues clamped_brake_request_{};
   EvVehicleInputs u_;
   State x_;
+  StateTerms terms_{};  // of x_, both limits
   EvVehicleOutputs y_;
 };
 
