@@ -25,6 +25,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 include(GNUInstallDirs)
 include(cmake/VecusimWarnings.cmake)
+include(cmake/VecusimLto.cmake)
 if(VECUSIM_FUZZ)
   # Coverage feedback for libFuzzer in every library the fuzz targets link.
   add_compile_options(-fsanitize=fuzzer-no-link)

@@ -5,6 +5,7 @@ function(vecusim_add_bench name)
   cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} benchmark::benchmark vecusim_warnings)
+  vecusim_lto_link(${name})
   target_compile_definitions(${name} PRIVATE VECUSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              VECUSIM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endfunction()

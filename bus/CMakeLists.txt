@@ -23,3 +23,4 @@ target_link_libraries(vecusim_bus PUBLIC vecusim::kernel PRIVATE vecusim_warning
 add_subdirectory(dbc)
 add_subdirectory(trace)
 add_subdirectory(restbus)
+vecusim_lto_objects(vecusim_bus)

@@ -21,3 +21,4 @@ target_link_libraries(vecusim_kernel
 
 add_subdirectory(report)
 add_subdirectory(fmi)
+vecusim_lto_objects(vecusim_kernel)

@@ -19,5 +19,6 @@ target_compile_definitions(vecusim_app PRIVATE VECUSIM_VERSION="${PROJECT_VERSIO
 
 add_executable(vecusim main.cpp)
 target_link_libraries(vecusim PRIVATE vecusim_app vecusim_warnings)
+vecusim_lto_link(vecusim)
 add_dependencies(vecusim vecusim_fmu)  # `vecusim fmu export` copies it into every FMU
 target_compile_definitions(vecusim PRIVATE VECUSIM_VERSION="${PROJECT_VERSION}")

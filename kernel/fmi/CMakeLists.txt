@@ -66,6 +66,7 @@ target_link_libraries(vecusim_fmu PRIVATE
   $<TARGET_FILE:vecusim_vecu> $<TARGET_FILE:vecusim_sdk>
   vecusim::bus vecusim::dbc vecusim::trace vecusim::kernel ${CMAKE_DL_LIBS})
 add_dependencies(vecusim_fmu vecusim_restbus_com vecusim_vecu vecusim_sdk)
+vecusim_lto_link(vecusim_fmu)  # the simulation core it links has LTO objects (VecusimLto.cmake)
 target_link_options(vecusim_fmu PRIVATE
   LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/runtime/fmi2_exports.map
   LINKER:--no-undefined)

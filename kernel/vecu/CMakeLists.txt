@@ -19,3 +19,4 @@ target_include_directories(vecusim_vecu PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(vecusim_vecu
   PUBLIC vecusim::kernel vecusim::bus vecusim::sdk
   PRIVATE vecusim_warnings nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+vecusim_lto_objects(vecusim_vecu)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -92,7 +93,11 @@ TEST_F(ExportedArchive, BinaryExportsExactlyTheStandardFunctions) {
     std::istringstream fields(line);
     std::string address, kind, name;
     fields >> address >> kind >> name;
-    if (!name.empty()) exported.insert(name);
+    // Exported: global binding (upper-case kinds; 'u' is a unique global). A link with
+    // link-time optimization leaves the symbols the version script localizes in the table
+    // with local binding ('t'), where no other object can bind to them.
+    const bool global = !kind.empty() && (std::isupper(static_cast<unsigned char>(kind[0])) || kind == "u");
+    if (!name.empty() && global) exported.insert(name);
   }
   EXPECT_EQ(exported, standard_functions);
   // The binary refuses nothing at load time: every symbol it needs is there (ldd -r).
