@@ -254,6 +254,28 @@ TEST(EvVehicle, SocIntegratesTheBatteryCurrent) {
               b.open_circuit_voltage_v(v.outputs().battery_soc) - 0.08 * v.outputs().battery_current_a, 1e-9);
 }
 
+TEST(EvVehicle, AStateSetFromOutsideStepsAsIfTheVehicleHadReachedItItself) {
+  // A step starts from terms of its state kept by the last output evaluation; a state set
+  // from outside (an FMU state restored, a reset) must replace them. The reference is the
+  // vehicle that drove to that state itself, under the same inputs from then on.
+  EvVehicleParams p;
+  p.initial_speed_mps = 15.0;
+  EvVehicle driven(p);
+  driven.set_inputs(EvVehicleInputs{1500.0, 0.0, {}});
+  for (int i = 0; i < 1000; ++i) driven.step(0.001);
+  p.initial_speed_mps = 30.0;
+  EvVehicle restored(p);
+  restored.step(0.001);
+  restored.set_state(driven.state());
+  const EvVehicleInputs braking{0.0, 800.0, {100.0, 100.0, 50.0, 50.0}};
+  for (EvVehicle* v : {&driven, &restored}) {
+    v->set_inputs(braking);
+    v->step(0.001);
+  }
+  for (int k = 0; k < driven.state().size(); ++k) EXPECT_EQ(restored.state()[k], driven.state()[k]) << "state " << k;
+  EXPECT_EQ(restored.outputs().battery_current_a, driven.outputs().battery_current_a);
+}
+
 // ---- limits ------------------------------------------------------------------------------
 
 TEST(EvVehicle, DriveTorqueAtTheWheelsIsTheMotorEnvelopeThroughTheGear) {
