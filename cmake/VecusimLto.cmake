@@ -4,10 +4,11 @@
 # step, the bus's calls into the event queue, the host's calls into a vECU's controller), and
 # most of those calls are small functions in another library. vecusim_lto_objects(target)
 # gives a library fat LTO objects: machine code as usual, plus the compiler's intermediate
-# form. vecusim_lto_link(target) links a program with link-time optimization, which inlines
-# across those libraries. Programs linked without it (the tests) use the machine code, so
-# only the programs whose speed counts (the command line and the benchmarks) pay for the
-# optimizing link.
+# form. vecusim_lto_link(target) links a program with link-time optimization in parallel
+# jobs, which inlines across those libraries. GCC's linker plugin picks up the intermediate
+# form in the other links too (the tests), there in one serial job ("using serial
+# compilation" is its note about that); the objects' machine code is what a compiler
+# without the plugin links.
 option(VECUSIM_LTO "Link the command line and the benchmarks with link-time optimization (Release, GCC)" ON)
 
 set(vecusim_lto_active OFF)
