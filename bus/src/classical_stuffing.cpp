@@ -1,12 +1,13 @@
 // The stuffed region of a classical frame (SOF .. last CRC bit) is 34 + 8n bits (standard)
 // or 54 + 8n bits (extended) for n data bytes. After its first 2 (6) bits it is a whole
-// number of bytes, 4 + n (6 + n): the count is one lead-table step and one byte-table step
-// per byte (stuff_table.hpp), with the CRC-15 from independent lookups by byte position
+// number of bytes, 4 + n (6 + n): the count is one lead-table step and a walk over those
+// bytes (stuff_table.hpp), with the CRC-15 from independent lookups by byte position
 // (crc15_positions.hpp).
 //
 // Why one function per (format, data length): every shift, table position and step count
 // is then a constant, so a frame costs its lookups and little else: no loop, no branch on
-// the content. The 18 instances are reached through a table indexed by format and length.
+// the content. The 18 instances are reached through a table indexed by format and length,
+// one table per walk over the region's bytes (see StuffWalk).
 #include "classical_stuffing.hpp"
 
 #include <array>
@@ -15,12 +16,31 @@
 #include <utility>
 
 #include "crc15_positions.hpp"
+#include "stuff_maps.hpp"
 #include "stuff_table.hpp"
 
 namespace vecusim::bus::detail {
 namespace {
 
 __extension__ typedef unsigned __int128 uint128;
+
+// A walk: the stuff bits of a region that starts with the lead bits of `lead_entry` (from
+// stuff_lead_table) and goes on with `Bytes` whole bytes.
+struct ByteTableWalk {
+  template <int Bytes>
+  static int stuff(std::uint32_t lead_entry, const std::uint8_t* bytes) noexcept {
+    return stuff_walk<Bytes>(lead_entry, bytes);
+  }
+};
+
+#ifdef VECUSIM_STUFF_MAPS
+struct ByteMapWalk {
+  template <int Bytes>
+  static int stuff(std::uint32_t lead_entry, const std::uint8_t* bytes) noexcept {
+    return stuff_map_walk<Bytes>(lead_entry, bytes);
+  }
+};
+#endif
 
 // SOF .. DLC as an integer, MSB = SOF: 19 bits (standard) or 39 bits (extended).
 template <bool Extended>
@@ -51,7 +71,7 @@ std::uint64_t data_word(const CanFrame& f) noexcept {
   }
 }
 
-template <bool Extended, int N>
+template <class Walk, bool Extended, int N>
 FrameBits exact_bits(const CanFrame& f) noexcept {
   constexpr int header_bits = Extended ? 39 : 19;
   constexpr int header_bytes = (header_bits + 7) / 8;
@@ -80,7 +100,7 @@ FrameBits exact_bits(const CanFrame& f) noexcept {
   }
   std::uint8_t bytes[16];
   std::memcpy(bytes, words, sizeof bytes);
-  const int stuff = stuff_walk<region_bytes>(stuff_lead_table<lead>[h >> rest_header], bytes);
+  const int stuff = Walk::template stuff<region_bytes>(stuff_lead_table<lead>[h >> rest_header], bytes);
   constexpr int unstuffed = header_bits + 8 * N + 15 + tail_bits;
   FrameBits out;
   out.stuff = static_cast<std::uint16_t>(stuff);
@@ -90,18 +110,54 @@ FrameBits exact_bits(const CanFrame& f) noexcept {
 
 using Counter = FrameBits (*)(const CanFrame&) noexcept;
 
-template <bool Extended, std::size_t... N>
+template <class Walk, bool Extended, std::size_t... N>
 constexpr std::array<Counter, 9> counters(std::index_sequence<N...>) {
-  return {&exact_bits<Extended, static_cast<int>(N)>...};
+  return {&exact_bits<Walk, Extended, static_cast<int>(N)>...};
 }
 
-constexpr std::array<std::array<Counter, 9>, 2> by_format_and_length = {counters<false>(std::make_index_sequence<9>{}),
-                                                                       counters<true>(std::make_index_sequence<9>{})};
+/// The 18 counters of one walk, by [extended][data length].
+using CounterTable = std::array<std::array<Counter, 9>, 2>;
+
+template <class Walk>
+constexpr CounterTable counters_of = {counters<Walk, false>(std::make_index_sequence<9>{}),
+                                      counters<Walk, true>(std::make_index_sequence<9>{})};
+
+bool processor_has_ssse3() noexcept {
+#ifdef VECUSIM_STUFF_MAPS
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("ssse3");
+#else
+  return false;
+#endif
+}
+
+const CounterTable& counters_for(StuffWalk walk) noexcept {
+  switch (walk) {
+#ifdef VECUSIM_STUFF_MAPS
+    case StuffWalk::byte_maps:
+      return counters_of<ByteMapWalk>;
+#endif
+    case StuffWalk::fastest:
+      return available(StuffWalk::byte_maps) ? counters_for(StuffWalk::byte_maps) : counters_of<ByteTableWalk>;
+    default:
+      return counters_of<ByteTableWalk>;
+  }
+}
 
 }  // namespace
 
+bool available(StuffWalk walk) noexcept {
+  static const bool ssse3 = processor_has_ssse3();
+  return walk != StuffWalk::byte_maps || ssse3;
+}
+
+FrameBits classical_exact_bits(const CanFrame& frame, StuffWalk walk) noexcept {
+  return counters_for(walk)[frame.id.extended ? 1 : 0][frame.length()](frame);
+}
+
 FrameBits classical_exact_bits(const CanFrame& frame) noexcept {
-  return by_format_and_length[frame.id.extended ? 1 : 0][frame.length()](frame);
+  static const CounterTable& fastest = counters_for(StuffWalk::fastest);
+  return fastest[frame.id.extended ? 1 : 0][frame.length()](frame);
 }
 
 }  // namespace vecusim::bus::detail

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "classical_stuffing.hpp"
 #include "vecusim/bus/bit_timing.hpp"
 #include "vecusim/bus/crc.hpp"
 
@@ -320,6 +321,60 @@ TEST(FrameBits, FastCountEqualsBitByBitReferenceOnRandomFrames) {
     }
   }
   EXPECT_LE(max_classical_standard_8, 133);
+}
+
+// Every way of counting the bus library has, where this processor runs it: frame_bits()
+// uses the fastest, and the others must not rot.
+std::vector<detail::StuffWalk> available_walks() {
+  std::vector<detail::StuffWalk> walks;
+  for (auto w : {detail::StuffWalk::byte_table, detail::StuffWalk::byte_maps})
+    if (detail::available(w)) walks.push_back(w);
+  return walks;
+}
+
+#if defined(__x86_64__)
+TEST(FrameBits, ByteMapWalkIsAvailableOnX86_64) {
+  // Every x86-64 processor of the last fifteen years has SSSE3; without this the map walk
+  // would go untested here.
+  EXPECT_TRUE(detail::available(detail::StuffWalk::byte_maps));
+}
+#endif
+
+TEST(FrameBits, EveryStuffWalkEqualsTheReferenceOnRandomClassicalFrames) {
+  std::mt19937_64 rng(77);
+  const auto walks = available_walks();
+  for (int i = 0; i < 200'000; ++i) {
+    CanFrame f = random_frame(rng);
+    if (f.fd) continue;
+    const FrameBits expected = reference(f);
+    for (auto w : walks) ASSERT_EQ(detail::classical_exact_bits(f, w), expected) << to_string(f) << " walk " << int(w);
+  }
+}
+
+TEST(FrameBits, EveryStuffWalkEqualsTheReferenceOnEveryRunAcrossAByteBoundary) {
+  // Runs of 1..12 equal bits at every bit position of a 2- and an 8-byte payload, of both
+  // levels, after every identifier that ends in a run of 0..4 (so that the region starts in
+  // every stuffing state).
+  const auto walks = available_walks();
+  const std::uint32_t ids[] = {0x000, 0x7FF, 0x555, 0x2AA, 0x7F0, 0x00F, 0x1E1, 0x61E, 0x078, 0x700};
+  for (std::uint32_t id : ids)
+    for (int length : {2, 8})
+      for (int run = 1; run <= 12; ++run)
+        for (int at = 0; at + run <= 8 * length; ++at)
+          for (bool ones : {false, true}) {
+            std::uint64_t bits = ((std::uint64_t{1} << run) - 1) << (8 * length - at - run);
+            if (!ones) bits = ~bits;
+            CanFrame f;
+            f.id = CanId::standard(id);
+            f.dlc = static_cast<std::uint8_t>(length);
+            for (int k = 0; k < length; ++k)
+              f.data[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(bits >> (8 * (length - 1 - k)));
+            const FrameBits expected = reference(f);
+            for (auto w : walks) ASSERT_EQ(detail::classical_exact_bits(f, w), expected) << to_string(f) << " walk " << int(w);
+            f.id = CanId{id << 18 | id, true};
+            const FrameBits extended = reference(f);
+            for (auto w : walks) ASSERT_EQ(detail::classical_exact_bits(f, w), extended) << to_string(f) << " walk " << int(w);
+          }
 }
 
 TEST(FrameBits, FastCountEqualsReferenceForEveryStandardIdAndLength) {
