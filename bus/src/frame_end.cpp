@@ -22,15 +22,15 @@ namespace {
 // a few stores and no variable-length copy.
 constexpr std::size_t trace_record_capacity = 46 + 64;
 
-std::size_t trace_record(const Transmission& t, std::uint64_t bus_hash, std::uint64_t sender_hash,
-                         std::array<std::byte, trace_record_capacity>& out) noexcept {
+std::size_t trace_record_size(const Transmission& t) noexcept { return 46 + t.frame.length(); }
+
+void write_trace_record(const Transmission& t, std::uint64_t bus_hash, std::uint64_t sender_hash, std::byte* p) noexcept {
   const CanFrame& f = t.frame;
   const std::uint32_t id = f.id.value | (f.id.extended ? 0x8000'0000u : 0u);
   const std::uint8_t flags =
       static_cast<std::uint8_t>((f.remote ? 1 : 0) | (f.fd ? 2 : 0) | (f.brs ? 4 : 0) | (f.esi ? 8 : 0));
   const std::int64_t times[3] = {t.queued.time_since_epoch().count(), t.arbitration_start.time_since_epoch().count(),
                                  t.end.time_since_epoch().count()};
-  std::byte* p = out.data();
   std::memcpy(p, &bus_hash, 8);
   std::memcpy(p + 8, &sender_hash, 8);
   std::memcpy(p + 16, times, sizeof times);
@@ -38,7 +38,6 @@ std::size_t trace_record(const Transmission& t, std::uint64_t bus_hash, std::uin
   std::memcpy(p + 44, &flags, 1);
   std::memcpy(p + 45, &f.dlc, 1);
   std::memcpy(p + 46, f.data.data(), 64);
-  return 46 + f.length();
 }
 
 }  // namespace
@@ -112,9 +111,9 @@ void CanBus::complete(const Transmission& t) {
   }
 
   NetworkInterface& sender = *devices_[t.sender.value];
-  std::array<std::byte, trace_record_capacity> record;
-  const std::size_t size = trace_record(t, name_hash_, sender.name_hash_, record);
-  kernel_->trace().add(TraceHash::Tag::can_frame, {record.data(), size});
+  kernel_->trace().add_written<trace_record_capacity>(
+      TraceHash::Tag::can_frame, trace_record_size(t),
+      [&](std::byte* out) { write_trace_record(t, name_hash_, sender.name_hash_, out); });
   for (const FrameHandler& o : observers_) o(t);
 
   IdInfo& info = ids_[id_slot];

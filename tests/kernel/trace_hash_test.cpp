@@ -1,6 +1,7 @@
 // The trace hash is XXH3-64 of its items' byte stream, as trace_hash.hpp documents: each
 // item as its tag, (time,) size and bytes, as 64-bit little-endian words and raw bytes.
 // The expected values here are XXH3 of a stream built by hand, in one call.
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <numeric>
@@ -78,6 +79,31 @@ TEST(TraceHash, ItemsAcrossAndLargerThanTheBufferHashAsOneStream) {
       s.bytes(big.data(), big.size() * 8);
     }
   }
+  EXPECT_EQ(h.value(), s.hash());
+}
+
+TEST(TraceHash, AnItemWrittenInPlaceIsTheItemOfItsFirstSizeBytes) {
+  // 200 items of 0..110 bytes, each written as a whole 110-byte block (the bytes past the
+  // size vary, and must not count), interleaved with ordinary items, across several
+  // buffer flushes.
+  TraceHash h;
+  Stream s;
+  std::array<std::byte, 110> block{};
+  for (int round = 0; round < 200; ++round) {
+    for (std::size_t i = 0; i < block.size(); ++i) block[i] = static_cast<std::byte>(round * 31 + i * 7);
+    const std::size_t size = static_cast<std::size_t>(round * 13) % (block.size() + 1);
+    h.add_written<110>(TraceHash::Tag::can_frame, size,
+                       [&](std::byte* out) { std::memcpy(out, block.data(), block.size()); });
+    s.word(2);
+    s.word(size);
+    s.bytes(block.data(), size);
+    const std::uint64_t word = static_cast<std::uint64_t>(round);
+    h.add(TraceHash::Tag::event, std::as_bytes(std::span(&word, 1)));
+    s.word(3);
+    s.word(8);
+    s.word(word);
+  }
+  EXPECT_EQ(h.items(), 400u);
   EXPECT_EQ(h.value(), s.hash());
 }
 

@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <span>
 #include <string>
@@ -40,6 +41,21 @@ class TraceHash {
   TraceHash& operator=(const TraceHash&) = delete;
 
   void add(Tag tag, std::span<const std::byte> bytes) noexcept;
+  /// The same item as add(tag, bytes) for `size` bytes that `write(out)` puts in place:
+  /// it may write up to Capacity bytes at `out`, of which the first `size` count. An item
+  /// made of fields, such as a CAN frame, then goes straight into the buffer: built
+  /// elsewhere and copied, its small stores were read back by wide loads that cannot be
+  /// forwarded from them, and a copy of varying size is a string instruction.
+  template <std::size_t Capacity, class Write>
+  void add_written(Tag tag, std::size_t size, Write&& write) noexcept {
+    static_assert(head_size + Capacity <= buffer_size);
+    std::byte* out = reserve(head_size + Capacity);
+    const std::uint64_t head[2] = {static_cast<std::uint64_t>(tag), size};
+    std::memcpy(out, head, head_size);
+    write(out + head_size);
+    buffered_ += head_size + size;
+    ++items_;
+  }
   /// An item that belongs to an instant: the time, then the bytes.
   void add(Tag tag, TimePoint time, std::span<const std::byte> bytes) noexcept;
   /// The same item as add(tag, time, bytes) with bytes = values[order[0]], values[order[1]],
@@ -57,8 +73,14 @@ class TraceHash {
  private:
   void append(const void* bytes, std::size_t size) noexcept;
   void flush() const noexcept;
+  /// Where `capacity` (<= buffer_size) more bytes can be written, after a flush if needed.
+  std::byte* reserve(std::size_t capacity) noexcept {
+    if (buffered_ + capacity > buffer_size) flush();
+    return buffer_.get() + buffered_;
+  }
 
   static constexpr std::size_t buffer_size = 4096;
+  static constexpr std::size_t head_size = 2 * sizeof(std::uint64_t);  // tag, size
   void* state_;  // XXH3_state_t, kept out of this header
   std::unique_ptr<std::byte[]> buffer_;
   // What is in buffer_ but not yet in state_; flushed by value() too, which is const
