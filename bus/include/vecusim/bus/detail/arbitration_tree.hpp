@@ -48,10 +48,14 @@ class ArbitrationTree {
     std::size_t i = leaves_ + node;
     if (tree_[i] == value) return;
     tree_[i] = value;
-    for (i >>= 1; i != 0; i >>= 1) {
-      const std::uint64_t best = std::min(tree_[2 * i], tree_[2 * i + 1]);
-      if (tree_[i] == best) return;  // the ancestors do not change either
-      tree_[i] = best;
+    // The entry just written is carried up in a register: each level loads only the
+    // sibling, whose address is known in advance, instead of reading back the store of
+    // the level below.
+    for (; i > 1; i >>= 1) {
+      value = std::min(value, tree_[i ^ 1]);
+      std::uint64_t& parent = tree_[i >> 1];
+      if (parent == value) return;  // the ancestors do not change either
+      parent = value;
     }
   }
 
