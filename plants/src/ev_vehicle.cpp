@@ -100,8 +100,10 @@ double EvVehicle::torque_request() const noexcept {
   return s;
 }
 
+// Inlined into the RK4 stages, the derivative stays in registers: called, it went back
+// through the stack in 8-byte stores read by 16-byte loads, which cannot be forwarded.
 template <bool with_outputs>
-void EvVehicle::evaluate_into(const State& x, const StateTerms& s, Evaluation& e) const noexcept {
+[[gnu::always_inline]] inline void EvVehicle::evaluate_into(const State& x, const StateTerms& s, Evaluation& e) const noexcept {
   const OperatingPoint& o = s.o;
   const double request = torque_request();
   const double wheel_torque =
@@ -142,12 +144,14 @@ void EvVehicle::step(double h) noexcept {
   const State* first = &x_;  // the state terms_ belong to, until the first stage has used them
   const auto derivative = [&](double, const State& x) {
     Evaluation e;
-    if (&x == first) {
-      first = nullptr;
-      evaluate_into<false>(x, terms_, e);
-    } else {
-      evaluate_into<false>(x, state_terms(x, driving, false), e);
+    StateTerms fresh;
+    const StateTerms* terms = &terms_;
+    if (&x != first) {
+      fresh = state_terms(x, driving, false);
+      terms = &fresh;
     }
+    first = nullptr;
+    evaluate_into<false>(x, *terms, e);
     return e.derivative;
   };
   for (int i = 0; i < p_.substeps; ++i) {
