@@ -36,7 +36,7 @@ struct ByteTableWalk {
 #ifdef VECUSIM_STUFF_MAPS
 struct ByteMapWalk {
   template <int Bytes>
-  static int stuff(std::uint32_t lead_entry, const std::uint8_t* bytes) noexcept {
+  VECUSIM_SSSE3 static int stuff(std::uint32_t lead_entry, const std::uint8_t* bytes) noexcept {
     return stuff_map_walk<Bytes>(lead_entry, bytes);
   }
 };
@@ -71,8 +71,10 @@ std::uint64_t data_word(const CanFrame& f) noexcept {
   }
 }
 
+// Inlined into each walk's own instance below, so that the map walk's instances are
+// compiled for SSSE3 whole, with the walk inlined too.
 template <class Walk, bool Extended, int N>
-FrameBits exact_bits(const CanFrame& f) noexcept {
+[[gnu::always_inline]] inline FrameBits count_bits(const CanFrame& f) noexcept {
   constexpr int header_bits = Extended ? 39 : 19;
   constexpr int header_bytes = (header_bits + 7) / 8;
   constexpr int lead = Extended ? 6 : 2;
@@ -90,9 +92,9 @@ FrameBits exact_bits(const CanFrame& f) noexcept {
   for (int j = 0; j < N; ++j) crc ^= crc15_at.at[N - 1 - j][f.data[static_cast<std::size_t>(j)]];
 
   // The region after the lead bits, left-aligned in 128 bits (rest of the header, data,
-  // CRC), as bytes MSB first.
-  const uint128 region = (uint128{h} << (128 - rest_header)) | (uint128{d} << (64 - rest_header)) |
-                         (uint128{crc} << (128 - 8 * region_bytes));
+  // CRC), as bytes MSB first. The CRC's 15 bits end it: only the last two bytes wait for
+  // the CRC, the walk over the others starts as soon as the frame is read.
+  const uint128 region = (uint128{h} << (128 - rest_header)) | (uint128{d} << (64 - rest_header));
   std::uint64_t words[2] = {static_cast<std::uint64_t>(region >> 64), static_cast<std::uint64_t>(region)};
   if constexpr (std::endian::native == std::endian::little) {
     words[0] = __builtin_bswap64(words[0]);
@@ -100,6 +102,8 @@ FrameBits exact_bits(const CanFrame& f) noexcept {
   }
   std::uint8_t bytes[16];
   std::memcpy(bytes, words, sizeof bytes);
+  bytes[region_bytes - 2] |= static_cast<std::uint8_t>(crc >> 8);
+  bytes[region_bytes - 1] = static_cast<std::uint8_t>(crc);
   const int stuff = Walk::template stuff<region_bytes>(stuff_lead_table<lead>[h >> rest_header], bytes);
   constexpr int unstuffed = header_bits + 8 * N + 15 + tail_bits;
   FrameBits out;
@@ -108,19 +112,43 @@ FrameBits exact_bits(const CanFrame& f) noexcept {
   return out;
 }
 
+template <bool Extended, int N>
+FrameBits table_exact_bits(const CanFrame& f) noexcept {
+  return count_bits<ByteTableWalk, Extended, N>(f);
+}
+
+#ifdef VECUSIM_STUFF_MAPS
+template <bool Extended, int N>
+VECUSIM_SSSE3 FrameBits map_exact_bits(const CanFrame& f) noexcept {
+  return count_bits<ByteMapWalk, Extended, N>(f);
+}
+#endif
+
 using Counter = FrameBits (*)(const CanFrame&) noexcept;
 
-template <class Walk, bool Extended, std::size_t... N>
+struct TableCounters {
+  template <bool Extended, int N>
+  static constexpr Counter counter = &table_exact_bits<Extended, N>;
+};
+
+#ifdef VECUSIM_STUFF_MAPS
+struct MapCounters {
+  template <bool Extended, int N>
+  static constexpr Counter counter = &map_exact_bits<Extended, N>;
+};
+#endif
+
+template <class Counters, bool Extended, std::size_t... N>
 constexpr std::array<Counter, 9> counters(std::index_sequence<N...>) {
-  return {&exact_bits<Walk, Extended, static_cast<int>(N)>...};
+  return {Counters::template counter<Extended, static_cast<int>(N)>...};
 }
 
 /// The 18 counters of one walk, by [extended][data length].
 using CounterTable = std::array<std::array<Counter, 9>, 2>;
 
-template <class Walk>
-constexpr CounterTable counters_of = {counters<Walk, false>(std::make_index_sequence<9>{}),
-                                      counters<Walk, true>(std::make_index_sequence<9>{})};
+template <class Counters>
+constexpr CounterTable counters_of = {counters<Counters, false>(std::make_index_sequence<9>{}),
+                                      counters<Counters, true>(std::make_index_sequence<9>{})};
 
 bool processor_has_ssse3() noexcept {
 #ifdef VECUSIM_STUFF_MAPS
@@ -135,12 +163,12 @@ const CounterTable& counters_for(StuffWalk walk) noexcept {
   switch (walk) {
 #ifdef VECUSIM_STUFF_MAPS
     case StuffWalk::byte_maps:
-      return counters_of<ByteMapWalk>;
+      return counters_of<MapCounters>;
 #endif
     case StuffWalk::fastest:
-      return available(StuffWalk::byte_maps) ? counters_for(StuffWalk::byte_maps) : counters_of<ByteTableWalk>;
+      return available(StuffWalk::byte_maps) ? counters_for(StuffWalk::byte_maps) : counters_of<TableCounters>;
     default:
-      return counters_of<ByteTableWalk>;
+      return counters_of<TableCounters>;
   }
 }
 

@@ -73,10 +73,12 @@ VECUSIM_SSSE3 inline StuffMap stuff_map_of(const std::uint8_t* bytes) noexcept {
   }
 }
 
-/// What stuff_walk<N>() gives, by maps.
+/// What stuff_walk<N>() gives, by maps, for the region of a classical frame: its last two
+/// bytes hold the CRC, which is known last, so they join the tree at its root.
 template <int N>
-VECUSIM_SSSE3 int stuff_map_walk(std::uint32_t lead_entry, const std::uint8_t* bytes) noexcept {
-  const StuffMap m = stuff_map_of<0, N>(bytes);
+VECUSIM_SSSE3 inline int stuff_map_walk(std::uint32_t lead_entry, const std::uint8_t* bytes) noexcept {
+  static_assert(N >= 4);
+  const StuffMap m = then(stuff_map_of<0, N - 2>(bytes), stuff_map_of<N - 2, N>(bytes));
   const int lead_state = static_cast<int>((lead_entry & stuff_state_mask) >> 8);
   const __m128i count = _mm_shuffle_epi8(m.count, _mm_cvtsi32_si128(lead_state));
   return static_cast<int>(lead_entry >> stuff_count_shift) + (_mm_cvtsi128_si32(count) & 0xFF);
