@@ -114,15 +114,22 @@ template <bool with_outputs>
   const double current = battery_.current_a(motor_power + p_.battery.auxiliary_power_w, o.ocv);
 
   double brake_torque = 0.0;
+  double brake_rate[wheel_count];
   for (std::size_t w = 0; w < wheel_count; ++w) {
     brake_torque += x[StateIndex::brake_fl + w];
-    e.derivative[StateIndex::brake_fl + w] = brakes_.torque_rate(clamped_brake_request_[w], x[StateIndex::brake_fl + w]);
+    brake_rate[w] = brakes_.torque_rate(clamped_brake_request_[w], x[StateIndex::brake_fl + w]);
   }
-  e.derivative[StateIndex::position] = s.v;
-  e.derivative[StateIndex::speed] = dynamics_.acceleration_mps2(s.v, wheel_torque, brake_torque);
-  e.derivative[StateIndex::soc] = battery_.soc_rate_per_s(current);
-  e.derivative[StateIndex::friction_energy] = brake_torque * o.wheel_speed;
-  e.derivative[StateIndex::recuperated_energy] = std::max(-motor_power, 0.0);
+  // Stored as the pairs (0, 1), (2, 3), (4, 5), (6, 7) that the RK4 sums load 16 bytes at a
+  // time: a wide load over two narrower stores is not forwarded from them and waits until
+  // they reach the cache, on the chain through the four stages.
+  static_assert(StateIndex::position == 0 && StateIndex::speed == 1 && StateIndex::soc == 2 &&
+                StateIndex::brake_fl == 3 && StateIndex::friction_energy == 7 && StateIndex::recuperated_energy == 8);
+  State& d = e.derivative;
+  d.template segment<2>(0) = Eigen::Vector2d(s.v, dynamics_.acceleration_mps2(s.v, wheel_torque, brake_torque));
+  d.template segment<2>(2) = Eigen::Vector2d(battery_.soc_rate_per_s(current), brake_rate[0]);
+  d.template segment<2>(4) = Eigen::Vector2d(brake_rate[1], brake_rate[2]);
+  d.template segment<2>(6) = Eigen::Vector2d(brake_rate[3], brake_torque * o.wheel_speed);
+  d[StateIndex::recuperated_energy] = std::max(-motor_power, 0.0);
   if constexpr (with_outputs) {
     e.motor_speed_radps = o.motor_speed;
     e.wheel_torque_nm = wheel_torque;
