@@ -91,11 +91,18 @@ void TrafficGenerator::push(Release r) {
   std::push_heap(heap_.begin(), heap_.end(), Later{});
 }
 
-TrafficGenerator::Release TrafficGenerator::pop() {
-  std::pop_heap(heap_.begin(), heap_.end(), Later{});
-  const Release r = heap_.back();
-  heap_.pop_back();
-  return r;
+void TrafficGenerator::replace_earliest(Release r) {
+  // The successor takes the top's place and sinks: one pass down, where pop_heap and
+  // push_heap would make one down and one up.
+  const std::size_t n = heap_.size();
+  std::size_t i = 0;
+  for (std::size_t child = 1; child < n; child = 2 * i + 1) {
+    if (child + 1 < n && Later{}(heap_[child], heap_[child + 1])) ++child;  // the earlier child
+    if (!Later{}(r, heap_[child])) break;
+    heap_[i] = heap_[child];
+    i = child;
+  }
+  heap_[i] = r;
 }
 
 void TrafficGenerator::start(Kernel& kernel, OwnerId owner, RandomStream* jitter) {
@@ -120,11 +127,11 @@ void TrafficGenerator::start(Kernel& kernel, OwnerId owner, RandomStream* jitter
 void TrafficGenerator::on_release() {
   const std::int64_t now = kernel_->now().time_since_epoch().count();
   while (!heap_.empty() && heap_.front().time == now) {
-    const Release r = pop();
+    const Release r = heap_.front();
     const std::uint64_t j = instance_[r.message]++;
     nic_->add(config_.messages[r.message].frame(j));
     ++released_;
-    push(next_release(r.message, j + 1));
+    replace_earliest(next_release(r.message, j + 1));
   }
   kernel_->schedule_at(TimePoint{Duration{heap_.front().time}}, Phase::ecu,
                        Callback::member<&TrafficGenerator::on_release>(this), owner_);

@@ -89,7 +89,7 @@ class TrafficGenerator {
   void queue_round();
   Release next_release(std::uint32_t message, std::uint64_t instance);
   void push(Release r);
-  Release pop();
+  void replace_earliest(Release r);  // the heap's top by its successor
 
   TrafficNodeConfig config_;
   NetworkInterface* nic_ = nullptr;
