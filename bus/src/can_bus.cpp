@@ -205,11 +205,31 @@ bool CanBus::take_winner(Transmission& out) {
 }
 
 // Exact timing: the winner of this instant's arbitration goes on the wire until its end.
-void CanBus::start_frame() {
-  if (!take_winner(in_flight_)) return;
+bool CanBus::begin_frame() {
+  if (!take_winner(in_flight_)) return false;
   in_flight_.end = in_flight_.arbitration_start + duration_of(in_flight_.bits);
   busy_ = true;
+  return true;
+}
+
+void CanBus::start_frame() {
+  if (begin_frame()) schedule_frame_end();
+}
+
+void CanBus::schedule_frame_end() {
   kernel_->schedule_at(in_flight_.end, Phase::bus, Callback::member<&CanBus::on_frame_end>(this), owner_);
+}
+
+// A frame that follows another back to back ends by an event of its own unless nothing
+// else comes before its end: then the clock moves there in place (Kernel::advance_to),
+// which is the same order of everything without the trip through the queue, and a
+// saturated bus that is alone runs frame after frame in one event. (The first frame of a
+// burst, started by an arbitration event, always gets its event: where frames are sparse,
+// as in the case study, the check would cost more than it saves.)
+void CanBus::run_frames() {
+  while (kernel_->advance_to(in_flight_.end, Phase::bus))
+    if (!end_frame()) return;
+  schedule_frame_end();
 }
 
 void CanBus::on_arbitration() {
@@ -234,21 +254,23 @@ void CanBus::on_arbitration() {
 }
 
 void CanBus::on_frame_end() {
+  if (end_frame()) run_frames();
+}
+
+bool CanBus::end_frame() {
   busy_time_ += in_flight_.end - in_flight_.arbitration_start;
   complete(in_flight_);
   busy_ = false;
-  if (candidates_.empty() && fetch_list_.empty()) return;
+  if (candidates_.empty() && fetch_list_.empty()) return false;
   // The next arbitration belongs in Phase::arbitration of this instant, after every device
   // that reacts to this frame in Phase::ecu had its chance to queue. When no other event is
   // pending at this instant and no device code would run during the arbitration (no driver
   // to ask), nothing can happen in between, and arbitrating right now is the same: it saves
   // one event per frame on a busy bus.
   TimePoint next;
-  if (fetch_list_.empty() && (!kernel_->next_event_time(next) || next > kernel_->now())) {
-    on_arbitration();
-  } else if (!arbitration_scheduled_) {
-    schedule_arbitration();
-  }
+  if (fetch_list_.empty() && (!kernel_->next_event_time(next) || next > kernel_->now())) return begin_frame();
+  if (!arbitration_scheduled_) schedule_arbitration();
+  return false;
 }
 
 }  // namespace vecusim::bus

@@ -23,6 +23,11 @@ void Kernel::throw_in_past(TimePoint time, Phase phase, OwnerId owner) const {
 
 Kernel::RunResult Kernel::run_until(TimePoint limit) {
   stop_requested_ = false;
+  struct Running {
+    TimePoint& limit;
+    ~Running() { limit = not_running; }
+  } running{limit_};
+  limit_ = limit;
   EventQueue::Event event;
   while (queue_.pop_until(limit, event)) {
     now_ = event.time;

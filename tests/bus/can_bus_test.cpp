@@ -492,8 +492,10 @@ namespace vecusim::bus {
 namespace {
 
 // At the end of a frame the bus arbitrates at once when nothing else is pending at that
-// instant, and otherwise schedules the arbitration in Phase::arbitration. Both must give
-// the same frames: here a no-op event on every bit boundary forces the second way.
+// instant, and otherwise schedules the arbitration in Phase::arbitration; a frame that
+// follows another ends in place when nothing comes before its end, and otherwise by its
+// own event. Both ways must give the same frames: here a no-op event on every bit
+// boundary forces the second.
 TEST(CanBus, ArbitratingAtOnceOrInTheArbitrationPhaseGivesTheSameFrames) {
   auto run = [](bool tick_every_bit) {
     Kernel k;

@@ -126,6 +126,85 @@ TEST(Kernel, StopEndsTheRunAfterTheCurrentEvent) {
   EXPECT_EQ(r.log.size(), 4u);
 }
 
+// A handler that goes on every 10 ns (in Phase::bus) until it has run `steps` times, either
+// through the queue or, where the kernel lets it, by advancing the clock in place.
+struct Chain {
+  Kernel* kernel = nullptr;
+  Recorder* log = nullptr;
+  bool advance = false;
+  int steps = 0;
+  void on() {
+    do {
+      log->on(100 + static_cast<std::uint64_t>(steps));
+      if (--steps == 0) return;
+    } while (advance && kernel->advance_to(kernel->now() + 10ns, Phase::bus));
+    kernel->schedule_at(kernel->now() + 10ns, Phase::bus, Callback::member<&Chain::on>(this));
+  }
+};
+
+TEST(Kernel, AdvancingInPlaceGivesTheOrderOfTheQueue) {
+  // The chain meets other events before, at and after its instants, in earlier and later
+  // phases, a stop, and the end of a run; advancing in place must not change what runs
+  // when, nor the count of events.
+  std::vector<std::pair<std::int64_t, std::uint64_t>> logs[2];
+  std::uint64_t dispatched[2];
+  TimePoint ends[2];
+  for (int advance = 0; advance < 2; ++advance) {
+    Kernel k;
+    Recorder r;
+    r.kernel = &k;
+    r.extra = [&](std::uint64_t tag) {
+      if (tag == 7) k.stop();
+    };
+    Chain c{&k, &r, advance == 1, 40};
+    k.schedule_at(time_zero, Phase::bus, Callback::member<&Chain::on>(&c));
+    k.schedule_at(time_zero + 55ns, Phase::ecu, r.cb(1));     // between two instants
+    k.schedule_at(time_zero + 100ns, Phase::commit, r.cb(2));  // at one, before its phase
+    k.schedule_at(time_zero + 150ns, Phase::bus, r.cb(3));     // at one, in its phase, earlier
+    k.schedule_at(time_zero + 200ns, Phase::ecu, r.cb(4));     // at one, after its phase
+    k.schedule_at(time_zero + 251ns, Phase::ecu, r.cb(7));     // stops the run
+    k.schedule_at(time_zero + 320ns, Phase::ecu, r.cb(5));
+    EXPECT_EQ(k.run_until(time_zero + 1s), Kernel::RunResult::stopped);
+    EXPECT_EQ(k.run_until(time_zero + 300ns), Kernel::RunResult::reached_limit);  // ends mid-chain
+    EXPECT_EQ(k.run_until(time_zero + 1s), Kernel::RunResult::reached_limit);
+    logs[advance] = r.log;
+    dispatched[advance] = k.events_dispatched();
+    ends[advance] = k.now();
+  }
+  EXPECT_EQ(logs[1], logs[0]);
+  EXPECT_EQ(dispatched[1], dispatched[0]);
+  EXPECT_EQ(ends[1], ends[0]);
+  EXPECT_EQ(logs[0].size(), 46u);  // 40 steps of the chain, 6 other events
+}
+
+TEST(Kernel, AdvanceToRefusesWhatTheQueueWouldOrderDifferently) {
+  Kernel k;
+  Recorder r;
+  r.kernel = &k;
+  EXPECT_FALSE(k.advance_to(time_zero + 1ns, Phase::bus));  // outside a run
+  std::vector<bool> answers;
+  r.extra = [&](std::uint64_t tag) {
+    if (tag != 1) return;
+    answers.push_back(k.advance_to(time_zero + 20ns, Phase::bus));  // an ecu event at 20 ns comes after
+    answers.push_back(k.advance_to(time_zero + 30ns, Phase::bus));  // the ecu event at 20 ns comes first
+    answers.push_back(k.advance_to(time_zero + 10ns, Phase::bus));  // in the past
+    k.stop();
+    answers.push_back(k.advance_to(time_zero + 20ns, Phase::bus));  // after stop()
+  };
+  k.schedule_at(time_zero + 10ns, Phase::ecu, r.cb(1));
+  k.schedule_at(time_zero + 20ns, Phase::ecu, r.cb(2));
+  k.run_until(time_zero + 1s);
+  EXPECT_EQ(answers, (std::vector<bool>{true, false, false, false}));
+  EXPECT_EQ(k.now(), time_zero + 20ns);  // moved by the one that was granted
+  EXPECT_EQ(k.events_dispatched(), 2u);  // ... and counted
+
+  r.extra = [&](std::uint64_t) {
+    answers = {k.advance_to(time_zero + 2s, Phase::bus), k.advance_to(time_zero + 1s, Phase::step)};
+  };
+  k.run_until(time_zero + 1s);  // runs the event at 20 ns
+  EXPECT_EQ(answers, (std::vector<bool>{false, true}));  // beyond the limit; at the limit
+}
+
 TEST(Kernel, ExceptionsLeaveWithTheOwnerAndTime) {
   Kernel k;
   const OwnerId brake = k.add_owner("brake");

@@ -209,8 +209,12 @@ class CanBus {
   void on_arbitration();
   void fetch_from_drivers();
   bool take_winner(Transmission& out);
+  bool begin_frame();  // the winner goes on the wire; false if nobody is waiting
   void start_frame();
+  void schedule_frame_end();
   void on_frame_end();
+  bool end_frame();   // true if the next frame went on the wire at once
+  void run_frames();  // ends the frame on the wire and the ones after it, in place or by event
   Duration duration_of(const FrameBits& bits) const noexcept;
 
   // The end of a frame: statistics, trace, observers, receivers, sender (frame_end.cpp)
