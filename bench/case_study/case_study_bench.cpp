@@ -10,6 +10,7 @@
 //
 //   build/bin/case_study_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <time.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <memory>
@@ -31,7 +32,9 @@ double thread_cpu_seconds() {
 
 void run_case_study(benchmark::State& state, const char* file, bool recorded) {
   const std::filesystem::path scenario_file = std::filesystem::path(VECUSIM_SOURCE_DIR) / "configs" / file;
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "vecusim-case-study-bench";
+  // One folder per process, so that benchmark processes side by side keep to their own.
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("vecusim-case-study-bench-" + std::to_string(::getpid()));
   vecusim::ScenarioBuilder builder;
   vecusim::cli::register_builtin(builder);
   const vecusim::Scenario scenario = vecusim::Scenario::load(scenario_file);
@@ -52,7 +55,7 @@ void run_case_study(benchmark::State& state, const char* file, bool recorded) {
   }
   state.counters["realtime_factor"] =
       vecusim::to_seconds(settings.stop_time) * static_cast<double>(state.iterations()) / total;
-  std::filesystem::remove_all(out);
+  if (recorded) std::filesystem::remove_all(out);
 }
 
 void BM_CaseStudyMil(benchmark::State& state) { run_case_study(state, "recuperation_mil.toml", state.range(0) != 0); }
