@@ -7,9 +7,6 @@
 namespace vecusim {
 namespace {
 
-constexpr int order_shift = 56;
-constexpr std::uint64_t seq_mask = (std::uint64_t{1} << order_shift) - 1;
-
 // std::push_heap / pop_heap build max-heaps; this makes the smallest key the front.
 struct LaterKey {
   template <class E>
@@ -304,7 +301,7 @@ void EventQueue::pop_front() noexcept {
   }
 }
 
-bool EventQueue::peek(TimePoint& time, Phase& phase) {
+bool EventQueue::peek_settled(TimePoint& time, Phase& phase) {
   const Ranked* front = settle();
   if (front == nullptr) return false;
   time = TimePoint{Duration{static_cast<std::int64_t>(front->time)}};

@@ -68,7 +68,20 @@ class EventQueue {
   bool is_pending(EventId id) const noexcept;
 
   /// The earliest live event's time and phase, or false when the queue has no live event.
-  bool peek(TimePoint& time, Phase& phase);
+  bool peek(TimePoint& time, Phase& phase) {
+    // Inline for the small form's usual answers, none or its live first entry: a bus that
+    // asks before every frame whether it is alone gets them without a call.
+    if (small_form_) {
+      if (small_head_ == small_tail_) return false;
+      const Ranked& front = small_[small_head_];
+      if (!slots_[front.slot].cancelled) {
+        time = TimePoint{Duration{static_cast<std::int64_t>(front.time)}};
+        phase = static_cast<Phase>(front.order >> order_shift);
+        return true;
+      }
+    }
+    return peek_settled(time, phase);
+  }
 
   /// Takes out the earliest live event if its time is at most `limit`.
   bool pop_until(TimePoint limit, Event& out);
@@ -97,6 +110,8 @@ class EventQueue {
     std::uint64_t order;
     std::uint32_t slot;
   };
+  static constexpr int order_shift = 56;  // Slot::order and Ranked::order: phase << 56 | seq
+  static constexpr std::uint64_t seq_mask = (std::uint64_t{1} << order_shift) - 1;
   static constexpr std::size_t small_limit = 32;
   static constexpr std::size_t small_return = 8;
   static constexpr int levels = 8;    // bytes of a 64-bit time
@@ -114,6 +129,7 @@ class EventQueue {
   void to_small_array();
   void put_now(std::uint32_t slot);
   const Ranked* settle();  // the earliest live entry (in early_ or now_), or null
+  bool peek_settled(TimePoint& time, Phase& phase);
   void pop_front() noexcept;
   void release(std::uint32_t slot) noexcept;
   void take(const Ranked& front, Event& out) noexcept;  // copies out the entry, frees its slot
