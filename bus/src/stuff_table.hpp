@@ -1,5 +1,7 @@
-// The stuffing rule as a state machine that takes a whole byte per step, for counting the
-// stuff bits of a classical frame in one pass without branches. Internal to the bus library.
+// The stuffing rule as a state machine (stuff_step: one bit; the CAN FD count in
+// stuffing.cpp builds its own byte table from it) and as a table that takes a whole byte
+// per step, for counting the stuff bits of a classical frame in one pass without branches.
+// Internal to the bus library.
 //
 // Why a byte table: a frame's stuffed region is at most 118 bits, so the count is at most
 // 15 table steps, each a load and two ALU operations, with no data-dependent branch (a

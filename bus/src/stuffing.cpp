@@ -1,38 +1,22 @@
 #include <array>
 
 #include "bit_buffer.hpp"
+#include "stuff_table.hpp"
 
 namespace vecusim::bus::detail {
 namespace {
 
-constexpr int state_count = 9;
-
-// One bit through the stuffing rule: the next state and whether a stuff bit follows.
-constexpr std::uint8_t next_state(std::uint8_t code, bool bit, bool& stuffed) {
-  stuffed = false;
-  const std::uint8_t fresh = static_cast<std::uint8_t>(1 + (bit ? 4 : 0));  // run of 1 at this level
-  if (code == 0) return fresh;
-  const bool level = code >= 5;
-  const int run = (code - 1) % 4 + 1;
-  if (level != bit) return fresh;
-  if (run + 1 == 5) {
-    stuffed = true;
-    return static_cast<std::uint8_t>(1 + (bit ? 0 : 4));  // the complement bit starts a run of 1
-  }
-  return static_cast<std::uint8_t>(code + 1);
-}
-
 // Per (state, byte): stuff bits inside the byte (0..2) in bits 0-1, the state after it in
 // bits 2-5, and in bit 6 whether the byte's last bit was followed by a stuff bit.
-constexpr std::array<std::array<std::uint8_t, 256>, state_count> make_byte_table() {
-  std::array<std::array<std::uint8_t, 256>, state_count> table{};
-  for (int s = 0; s < state_count; ++s)
+constexpr std::array<std::array<std::uint8_t, 256>, stuff_states> make_byte_table() {
+  std::array<std::array<std::uint8_t, 256>, stuff_states> table{};
+  for (int s = 0; s < stuff_states; ++s)
     for (int b = 0; b < 256; ++b) {
       std::uint8_t code = static_cast<std::uint8_t>(s);
       int count = 0;
       bool stuffed = false;
       for (int i = 7; i >= 0; --i) {
-        code = next_state(code, ((b >> i) & 1) != 0, stuffed);
+        code = stuff_step(code, ((b >> i) & 1) != 0, stuffed);
         count += stuffed ? 1 : 0;
       }
       table[s][b] = static_cast<std::uint8_t>(count | (code << 2) | (stuffed ? 0x40 : 0));
@@ -56,7 +40,7 @@ StuffCount count_stuff_bits(const BitBuffer& bits, int begin, int end, StuffStat
   }
   bool stuffed = (entry & 0x40) != 0;
   for (; i < end; ++i) {
-    code = next_state(code, bits.bit(i), stuffed);
+    code = stuff_step(code, bits.bit(i), stuffed);
     out.stuff_bits += stuffed ? 1 : 0;
   }
   out.stuffed_after_last = end > begin && stuffed;
