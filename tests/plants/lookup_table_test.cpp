@@ -80,6 +80,32 @@ TEST(LookupTable, AnswersEveryPointAsAFreshTableDoesWhateverCameBefore) {
   }
 }
 
+TEST(LookupTable, ABreakpointRightAfterALookupNextToItIsAnsweredAsByAFreshTable) {
+  // At a breakpoint the table answers from one particular segment; the cached segment of
+  // the lookup before (the one above or below the breakpoint) must not take its place: the
+  // other segment's interpolation to its end differs from the point in the last bits.
+  std::vector<double> even_x, uneven_x, y;
+  for (int i = 0; i <= 10; ++i) {
+    even_x.push_back(i / 10.0);
+    uneven_x.push_back(i * i / 100.0 + 0.0137 * i * (10 - i) / 10.0);
+    y.push_back(3.0 * std::sin(1.7 * i) + 1.0 / (3.0 + i));  // swings as large as the values
+  }
+  for (const auto& x : {even_x, uneven_x}) {
+    int inexact = 0;  // breakpoints where the segment below does not end exactly on the point
+    for (std::size_t k = 1; k + 1 < x.size(); ++k) {
+      const double slope = (y[k] - y[k - 1]) / (x[k] - x[k - 1]);
+      if (y[k - 1] + (x[k] - x[k - 1]) * slope != y[k]) ++inexact;
+      for (double before : {(x[k - 1] + x[k]) / 2, (x[k] + x[k + 1]) / 2}) {
+        const LookupTable walked(x, y);
+        const LookupTable fresh(x, y);
+        walked(before);
+        EXPECT_EQ(walked(x[k]), fresh(x[k])) << "at breakpoint " << k << " after " << before;
+      }
+    }
+    EXPECT_GT(inexact, 0);  // else the test could not tell the segments apart
+  }
+}
+
 TEST(LookupTable, RefusesBadTables) {
   EXPECT_THROW(LookupTable({}, {}), Error);
   EXPECT_THROW(LookupTable({0.0, 1.0}, {1.0}), Error);
