@@ -166,11 +166,9 @@ std::vector<BusComponentConfig> read_buses(const Scenario& scenario) {
   return out;
 }
 
+void BusSection::begin(BuildContext&) { first_ = nullptr; }
+
 void BusSection::build(const ConfigTable& entry, BuildContext& ctx) {
-  if (system_ != &ctx.system) {
-    system_ = &ctx.system;
-    first_ = nullptr;
-  }
   BusComponentConfig config = read_bus_entry(entry);
   const std::string name = config.bus.name;
   if (ctx.system.find(name) != nullptr) entry.fail("name", fmt::format("'{}' is the name of another component", name));

@@ -255,6 +255,7 @@ std::unique_ptr<System> ScenarioBuilder::build(const Scenario& scenario) {
   const ConfigTable root = scenario.root();
   root.mark_used("simulation");
   BuildContext ctx{*system, scenario, models_};
+  for (const auto& section : sections_) section->begin(ctx);
 
   for (const ConfigTable& entry : root.tables("plant")) {
     const std::string name = entry.get<std::string>("name");

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -257,9 +258,8 @@ TEST(BusExamples, HighLoadIsSchedulableAndWithinItsBounds) {
 namespace vecusim::bus {
 namespace {
 
-// What a vECU section does after the bus section: find the bus by name, attach a device.
-TEST(BusScenario, AnotherComponentFindsTheBusAndAttaches) {
-  auto system = build(R"(
+// Two buses with one node each: a sends 0x10 every 10 ms, b (125 kbit/s) 0x20 every 5 ms.
+const char* two_buses = R"(
 [[bus]]
 name = "a"
   [[bus.node]]
@@ -277,7 +277,12 @@ bitrate = 125_000
     period = "5ms"
 [simulation]
 stop_time = "100ms"
-)");
+)";
+
+// What a vECU section does after the bus section: find the bus by name, attach a device.
+TEST(BusScenario, AnotherComponentFindsTheBusAndAttaches) {
+  auto system = build(two_buses);
+
   auto* a = dynamic_cast<CanBusComponent*>(system->find("a"));
   auto* b = dynamic_cast<CanBusComponent*>(system->find("b"));
   ASSERT_NE(a, nullptr);
@@ -318,6 +323,68 @@ stop_time = "100ms"
   EXPECT_NE(csv.find("\nb,m,0x20,"), std::string::npos);
   EXPECT_LT(csv.find("\na,n,0x10,"), csv.find("\nb,gateway,0x110,"));
   std::filesystem::remove_all(dir);
+}
+
+
+std::size_t count_of(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+// Runs `system` for 100 ms with its results in `dir`; its can_frames.csv.
+std::string frames_of_100ms(System& system, const std::filesystem::path& dir) {
+  std::filesystem::remove_all(dir);
+  {
+    ResultFiles results(dir);
+    system.initialize(&results);
+    system.run_until(TimePoint{100ms});
+    system.finish();
+    results.commit();
+  }
+  std::string csv = slurp(dir / "can_frames.csv");
+  std::filesystem::remove_all(dir);
+  return csv;
+}
+
+// Frames at 0, 10, ..., 90 ms on bus a and 0, 5, ..., 95 ms on bus b.
+void expect_both_buses(const std::string& csv, int build) {
+  EXPECT_EQ(count_of(csv, "\na,n,0x10,"), 10u) << "build " << build;
+  EXPECT_EQ(count_of(csv, "\nb,m,0x20,"), 20u) << "build " << build;
+}
+
+// A builder builds as often as asked (an FMU rebuilds its scenario at every reset), and a
+// System may be made in the very place of the one before. The second bus of a build must
+// share the frame log of this build's first bus, never that of a bus already destroyed.
+// Here each system is made in the storage of the last one, so that its address is the same.
+TEST(BusScenario, ABuildInThePlaceOfTheLastSystemSharesNothingWithIt) {
+  const Scenario scenario = Scenario::parse(two_buses, "test.toml");
+  const SystemOptions options = ScenarioBuilder::read_simulation(scenario).system;
+  ModelRegistry models;
+  BusSection section;
+  std::optional<System> system;
+  const auto dir = std::filesystem::temp_directory_path() / "vecusim_bus_rebuilt_in_place";
+  for (int build = 0; build < 3; ++build) {
+    system.emplace(options);
+    BuildContext ctx{*system, scenario, models};
+    section.begin(ctx);
+    for (const ConfigTable& entry : scenario.root().tables("bus")) section.build(entry, ctx);
+    expect_both_buses(frames_of_100ms(*system, dir), build);
+  }
+}
+
+// The same through the builder, one system after another as an FMU makes them.
+TEST(BusScenario, BuildingAgainGivesTheSameFramesEachTime) {
+  ScenarioBuilder builder;
+  register_sections(builder);
+  const Scenario scenario = Scenario::parse(two_buses, "test.toml");
+  const auto dir = std::filesystem::temp_directory_path() / "vecusim_bus_rebuilt";
+  std::unique_ptr<System> system;
+  for (int build = 0; build < 3; ++build) {
+    system.reset();
+    system = builder.build(scenario);
+    expect_both_buses(frames_of_100ms(*system, dir), build);
+  }
 }
 
 TEST(FrameLog, SecondsAreFormattedLikeTheKernel) {

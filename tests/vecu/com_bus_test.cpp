@@ -5,6 +5,8 @@
 // activation (n = 1 at t = 0) and copies what it received at the start of each activation.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "vecu_test_support.hpp"
 #include "vecusim/bus/can_bus_component.hpp"
 
@@ -184,6 +186,52 @@ TEST(Com, AFullDriverQueueDropsFrames) {
   ASSERT_FALSE(log.empty());
   EXPECT_EQ(log.front().time, at(0ms));
   EXPECT_EQ(log.front().text, "CAN driver queue on 'can0' is full: frame 0x200 dropped (the first drop)");
+}
+
+// A build that fails after its [[vecu]] entries (at an unknown key, say) never reaches
+// connect(). The next build must put only its own vECUs on its buses, also when its system
+// is made in the place of the failed build's (here in the same storage, so that the
+// address is the same).
+TEST(Com, ABuildAfterAFailedOneAttachesOnlyItsOwnVecus) {
+  const Scenario failed = Scenario::parse(header("10ms") + probe("a"), "failed.toml");
+  const Scenario next = Scenario::parse(header("10ms"), "next.toml");
+  ModelRegistry models;
+  bus::BusSection buses;
+  VecuSection vecus;
+  std::optional<System> system;
+  system.emplace(ScenarioBuilder::read_simulation(failed).system);
+  {
+    BuildContext ctx{*system, failed, models};
+    buses.begin(ctx);
+    vecus.begin(ctx);
+    for (const ConfigTable& entry : failed.root().tables("bus")) buses.build(entry, ctx);
+    for (const ConfigTable& entry : failed.root().tables("vecu")) vecus.build(entry, ctx);
+  }
+  system.emplace(ScenarioBuilder::read_simulation(next).system);
+  BuildContext ctx{*system, next, models};
+  buses.begin(ctx);
+  vecus.begin(ctx);
+  for (const ConfigTable& entry : next.root().tables("bus")) buses.build(entry, ctx);
+  vecus.connect(ctx);
+  auto* can0 = dynamic_cast<bus::CanBusComponent*>(system->find("can0"));
+  ASSERT_NE(can0, nullptr);
+  EXPECT_EQ(can0->bus().device_count(), 0u);
+}
+
+// The same through one builder: the failed build is refused with its error, the next one
+// runs with its own vECU only.
+TEST(Com, OneBuilderBuildsAgainAfterAFailedBuild) {
+  ScenarioBuilder builder;
+  register_basic_models(builder.models());
+  bus::register_sections(builder);
+  register_sections(builder);
+  EXPECT_THROW(builder.build(Scenario::parse(header("10ms") + probe("a") + "[extra]\nx = 1\n", "failed.toml")), Error);
+  auto system = builder.build(Scenario::parse(header("10ms") + probe("b"), "next.toml"));
+  system->initialize(nullptr);
+  system->run_until(at(10ms));
+  auto& can0 = dynamic_cast<bus::CanBusComponent&>(*system->find("can0"));
+  ASSERT_EQ(can0.bus().device_count(), 1u);
+  EXPECT_EQ(can0.bus().device(bus::NodeIndex{0}).name(), "b");
 }
 
 }  // namespace

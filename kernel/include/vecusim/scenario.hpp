@@ -76,6 +76,11 @@ class SectionBuilder {
   virtual ~SectionBuilder() = default;
   /// The top-level key owned by this builder ("bus" for [[bus]]).
   virtual std::string_view key() const = 0;
+  /// At the start of every build, before any entry: a section that keeps state from one
+  /// entry to the next starts afresh here. (A builder may build many times, as an FMU does
+  /// at each reset; a new System may live where the last one did, so its address cannot
+  /// tell one build from the next, and a build that failed left its state behind.)
+  virtual void begin(BuildContext& /*ctx*/) {}
   /// Once per entry of the section (each [[key]] element, or the [key] table).
   virtual void build(const ConfigTable& entry, BuildContext& ctx) = 0;
   /// After every component declared its ports: connections this section makes itself.

@@ -43,11 +43,9 @@ std::filesystem::path resolve_plugin(const ConfigTable& entry) {
 
 }  // namespace
 
+void VecuSection::begin(BuildContext&) { pending_.clear(); }
+
 void VecuSection::build(const ConfigTable& entry, BuildContext& ctx) {
-  if (system_ != &ctx.system) {
-    system_ = &ctx.system;
-    pending_.clear();
-  }
   const std::string name = entry.get<std::string>("name");
   if (ctx.system.find(name) != nullptr) entry.fail("name", fmt::format("'{}' is the name of another component", name));
   const std::filesystem::path file = resolve_plugin(entry);

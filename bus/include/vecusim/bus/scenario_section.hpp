@@ -51,12 +51,12 @@ class BusSection : public SectionBuilder {
  public:
   explicit BusSection(std::vector<BusKeyExtension> extensions = {}) : extensions_(std::move(extensions)) {}
   std::string_view key() const override { return "bus"; }
+  void begin(BuildContext& ctx) override;
   void build(const ConfigTable& entry, BuildContext& ctx) override;
 
  private:
   std::vector<BusKeyExtension> extensions_;
-  const System* system_ = nullptr;   // the system being built now
-  CanBusComponent* first_ = nullptr;  // its first bus: owner of the shared can_frames.csv
+  CanBusComponent* first_ = nullptr;  // the first bus of this build: owner of the shared can_frames.csv
 };
 
 /// Adds the [[bus]] section to a scenario builder.

@@ -54,6 +54,7 @@ class VecuSection : public SectionBuilder {
  public:
   explicit VecuSection(std::vector<VecuKeyExtension> extensions = {}) : extensions_(std::move(extensions)) {}
   std::string_view key() const override { return "vecu"; }
+  void begin(BuildContext& ctx) override;
   void build(const ConfigTable& entry, BuildContext& ctx) override;
   /// Puts the category-2 vECUs' CAN controllers on their buses (which exist by now).
   void connect(BuildContext& ctx) override;
@@ -65,8 +66,7 @@ class VecuSection : public SectionBuilder {
     std::vector<ConfigTable> pdu;  // per PDU where it was configured: its [[vecu.pdu]] or an extension's key
   };
   std::vector<VecuKeyExtension> extensions_;
-  const System* system_ = nullptr;
-  std::vector<Pending> pending_;
+  std::vector<Pending> pending_;  // this build's vECUs, until connect()
 };
 
 /// Adds the [[vecu]] section to a scenario builder, with the keys other modules read.
