@@ -15,7 +15,10 @@ namespace vecusim::bus {
 // ---- CanBus: setup ------------------------------------------------------------------------
 
 CanBus::CanBus(BusConfig config)
-    : config_(std::move(config)), exact_stuffing_(config_.stuffing == StuffingMode::exact), name_hash_(detail::name_hash(config_.name)) {
+    : config_(std::move(config)),
+      exact_classical_(config_.stuffing == StuffingMode::exact ? &detail::classical_counters(detail::StuffWalk::fastest)
+                                                               : nullptr),
+      name_hash_(detail::name_hash(config_.name)) {
   if (config_.rates.nominal == 0) throw Error(errc::bad_value, fmt::format("bus '{}': bit rate 0", config_.name));
   if (!config_.fd && config_.rates.data != 0 && config_.rates.data != config_.rates.nominal)
     throw Error(errc::bad_value,
@@ -199,8 +202,9 @@ bool CanBus::take_winner(Transmission& out) {
     d.queue_.pop_front();
   }
   offer(d, best_frame(d));  // the winner is gone: whatever comes next is a new candidate
-  // The common case without the dispatch of frame_bits() (same function behind it).
-  out.bits = exact_stuffing_ && !out.frame.fd ? detail::classical_exact_bits(out.frame) : frame_bits(out.frame, config_.stuffing);
+  // The common case without the dispatch of frame_bits() (same functions behind it).
+  out.bits = exact_classical_ != nullptr && !out.frame.fd ? (*exact_classical_)(out.frame)
+                                                          : frame_bits(out.frame, config_.stuffing);
   return true;
 }
 

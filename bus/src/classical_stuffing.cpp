@@ -124,7 +124,7 @@ VECUSIM_SSSE3 FrameBits map_exact_bits(const CanFrame& f) noexcept {
 }
 #endif
 
-using Counter = FrameBits (*)(const CanFrame&) noexcept;
+using Counter = ClassicalCounters::Counter;
 
 struct TableCounters {
   template <bool Extended, int N>
@@ -138,17 +138,14 @@ struct MapCounters {
 };
 #endif
 
-template <class Counters, bool Extended, std::size_t... N>
-constexpr std::array<Counter, 9> counters(std::index_sequence<N...>) {
-  return {Counters::template counter<Extended, static_cast<int>(N)>...};
+template <class Counters, std::size_t... N>
+constexpr ClassicalCounters counters(std::index_sequence<N...>) {
+  return {{{Counters::template counter<false, static_cast<int>(N)>...},
+           {Counters::template counter<true, static_cast<int>(N)>...}}};
 }
 
-/// The 18 counters of one walk, by [extended][data length].
-using CounterTable = std::array<std::array<Counter, 9>, 2>;
-
 template <class Counters>
-constexpr CounterTable counters_of = {counters<Counters, false>(std::make_index_sequence<9>{}),
-                                      counters<Counters, true>(std::make_index_sequence<9>{})};
+constexpr ClassicalCounters counters_of = counters<Counters>(std::make_index_sequence<9>{});
 
 bool processor_has_ssse3() noexcept {
 #ifdef VECUSIM_STUFF_MAPS
@@ -159,19 +156,6 @@ bool processor_has_ssse3() noexcept {
 #endif
 }
 
-const CounterTable& counters_for(StuffWalk walk) noexcept {
-  switch (walk) {
-#ifdef VECUSIM_STUFF_MAPS
-    case StuffWalk::byte_maps:
-      return counters_of<MapCounters>;
-#endif
-    case StuffWalk::fastest:
-      return available(StuffWalk::byte_maps) ? counters_for(StuffWalk::byte_maps) : counters_of<TableCounters>;
-    default:
-      return counters_of<TableCounters>;
-  }
-}
-
 }  // namespace
 
 bool available(StuffWalk walk) noexcept {
@@ -179,13 +163,17 @@ bool available(StuffWalk walk) noexcept {
   return walk != StuffWalk::byte_maps || ssse3;
 }
 
-FrameBits classical_exact_bits(const CanFrame& frame, StuffWalk walk) noexcept {
-  return counters_for(walk)[frame.id.extended ? 1 : 0][frame.length()](frame);
-}
-
-FrameBits classical_exact_bits(const CanFrame& frame) noexcept {
-  static const CounterTable& fastest = counters_for(StuffWalk::fastest);
-  return fastest[frame.id.extended ? 1 : 0][frame.length()](frame);
+const ClassicalCounters& classical_counters(StuffWalk walk) noexcept {
+  switch (walk) {
+#ifdef VECUSIM_STUFF_MAPS
+    case StuffWalk::byte_maps:
+      return counters_of<MapCounters>;
+#endif
+    case StuffWalk::fastest:
+      return available(StuffWalk::byte_maps) ? classical_counters(StuffWalk::byte_maps) : counters_of<TableCounters>;
+    default:
+      return counters_of<TableCounters>;
+  }
 }
 
 }  // namespace vecusim::bus::detail

@@ -17,9 +17,30 @@ enum class StuffWalk {
 /// Whether this build and processor can count with `walk`.
 bool available(StuffWalk walk) noexcept;
 
-/// frame_bits(frame, StuffingMode::exact) for a valid classical frame.
-FrameBits classical_exact_bits(const CanFrame& frame) noexcept;
+/// One walk's counters, one per format and data length: each a function of its own, so
+/// that every shift and table position in it is a constant.
+struct ClassicalCounters {
+  using Counter = FrameBits (*)(const CanFrame&) noexcept;
+  Counter by[2][9];  ///< [extended][data length]
+
+  FrameBits operator()(const CanFrame& f) const noexcept {
+    const unsigned length = f.remote ? 0u : (f.dlc > 8 ? 8u : f.dlc);
+    return by[f.id.extended ? 1 : 0][length](f);
+  }
+};
+
+/// The counters of `walk`, which must be available().
+const ClassicalCounters& classical_counters(StuffWalk walk) noexcept;
+
+/// frame_bits(frame, StuffingMode::exact) for a valid classical frame. Inline: this is the
+/// bus's count of every classical frame, and the call through the table is all it takes.
+inline FrameBits classical_exact_bits(const CanFrame& frame) noexcept {
+  static const ClassicalCounters& fastest = classical_counters(StuffWalk::fastest);
+  return fastest(frame);
+}
 /// The same with a given walk; `walk` must be available().
-FrameBits classical_exact_bits(const CanFrame& frame, StuffWalk walk) noexcept;
+inline FrameBits classical_exact_bits(const CanFrame& frame, StuffWalk walk) noexcept {
+  return classical_counters(walk)(frame);
+}
 
 }  // namespace vecusim::bus::detail

@@ -22,18 +22,19 @@ struct Later {
 }  // namespace
 
 CanFrame PeriodicMessage::frame(std::uint64_t instance) const noexcept {
-  CanFrame f;
+  CanFrame f;  // all data bytes zero: bytes past the frame's length stay so, and equal frames compare equal
   f.id = id;
   f.fd = fd;
   f.brs = fd && brs;
   f.dlc = dlc;
+  const std::size_t length = f.length();
   if (payload == Payload::pattern) {
-    f.data = pattern;
+    std::memcpy(f.data.data(), pattern.data(), length);
   } else {
-    for (int i = 0; i < 8; ++i) f.data[i] = static_cast<std::uint8_t>(instance >> (8 * i));
+    // The counter cut to the length, then all eight bytes at once (the rest are zeros).
+    const std::uint64_t counter = length >= 8 ? instance : instance & ((std::uint64_t{1} << (8 * length)) - 1);
+    for (std::size_t i = 0; i < 8; ++i) f.data[i] = static_cast<std::uint8_t>(counter >> (8 * i));
   }
-  // Bytes past the frame's length stay zero, so that equal frames compare equal.
-  for (std::size_t i = f.length(); i < f.data.size(); ++i) f.data[i] = 0;
   return f;
 }
 

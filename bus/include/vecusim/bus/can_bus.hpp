@@ -42,6 +42,9 @@
 #include "vecusim/kernel.hpp"
 
 namespace vecusim::bus {
+namespace detail {
+struct ClassicalCounters;
+}
 
 enum class BusTiming : std::uint8_t { exact, ideal };
 
@@ -227,7 +230,9 @@ class CanBus {
   static void count_only(void* device, const Transmission& transmission);
 
   BusConfig config_;
-  bool exact_stuffing_ = true;
+  // Exact stuffing: the fastest counters of classical frames, called without the dispatch
+  // of frame_bits(); null in the other modes.
+  const detail::ClassicalCounters* exact_classical_ = nullptr;
   // Bit times in whole nanoseconds when the rate divides 10^9 (then a frame's duration is a
   // product, not a division); 0 otherwise.
   std::int64_t nominal_bit_ns_ = 0;
