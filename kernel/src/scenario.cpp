@@ -18,8 +18,23 @@ bool is_array_of_tables(const toml::node& n) {
   return a != nullptr && !a->empty() && a->is_array_of_tables();
 }
 
-// Moves everything of `top` into `base`: tables merge key by key, arrays of tables are
-// appended, any other value of `top` replaces the one of `base`.
+// The first of elements [0, end) of an array of tables whose name is `name`'s, if it has one.
+toml::table* element_named_like(toml::array& elements, std::size_t end, const toml::table& element) {
+  const auto name = element.get_as<std::string>("name");
+  if (name == nullptr) return nullptr;
+  for (std::size_t i = 0; i < end; ++i) {
+    toml::table* candidate = elements.get(i)->as_table();
+    const auto other = candidate->get_as<std::string>("name");
+    if (other != nullptr && other->get() == name->get()) return candidate;
+  }
+  return nullptr;
+}
+
+// Moves everything of `top` into `base`: tables merge key by key; an element of an array
+// of tables merges into the element of `base` with the same name (so that a file can
+// refine a [[vecu]] or [[plant]] of the file it includes), other elements are appended;
+// any other value of `top` replaces the one of `base`. Only elements of `base` are
+// refined: two of one name in `top` stay two, for the builder to report.
 void merge_into(toml::table& base, toml::table&& top) {
   for (auto&& [key, value] : top) {
     toml::node* existing = base.get(key);
@@ -27,7 +42,13 @@ void merge_into(toml::table& base, toml::table&& top) {
       merge_into(*existing->as_table(), std::move(*value.as_table()));
     } else if (existing != nullptr && is_array_of_tables(*existing) && is_array_of_tables(value)) {
       toml::array& target = *existing->as_array();
-      for (auto&& element : *value.as_array()) target.push_back(std::move(element));
+      const std::size_t from_base = target.size();
+      for (auto&& element : *value.as_array()) {
+        if (toml::table* same = element_named_like(target, from_base, *element.as_table()))
+          merge_into(*same, std::move(*element.as_table()));
+        else
+          target.push_back(std::move(element));
+      }
     } else {
       base.insert_or_assign(key, std::move(value));
     }

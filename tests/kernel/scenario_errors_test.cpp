@@ -160,6 +160,47 @@ TEST_F(ScenarioFiles, IncludesMergeTablesAndConcatenateArrays) {
   EXPECT_EQ(system->components()[0]->name(), "src");  // included first
 }
 
+TEST_F(ScenarioFiles, AnElementNamedAsOneOfAnIncludedFileRefinesIt) {
+  write("common.toml",
+        "[[plant]]\nname = \"src\"\nmodel = \"source\"\n"
+        "[[plant]]\nname = \"g\"\nmodel = \"gain\"\nparams = { k = 2.0 }\n"
+        "[[plant.inputs]]\nname = \"u\"\nunit = \"V\"\n");
+  const auto main = write("main.toml",
+                          "include = \"common.toml\"\n"
+                          "[[plant]]\nname = \"h\"\nmodel = \"gain\"\n"
+                          "[[plant]]\nname = \"g\"\nparams = { offset = 1.0 }\n"
+                          "[[plant.inputs]]\nname = \"u\"\nunit = \"mV\"\n"
+                          "[[plant.inputs]]\nname = \"w\"\n");
+  const Scenario s = Scenario::load(main);
+  const toml::array& plants = *s.table()["plant"].as_array();
+  ASSERT_EQ(plants.size(), 3u);  // src and g where the included file has them, then h
+  EXPECT_EQ(plants[0].as_table()->get_as<std::string>("name")->get(), "src");
+  const toml::table& g = *plants[1].as_table();
+  EXPECT_EQ(g.get_as<std::string>("name")->get(), "g");
+  EXPECT_EQ(g.get_as<std::string>("model")->get(), "gain");  // kept from the included file
+  EXPECT_EQ(g["params"]["k"].value<double>(), 2.0);        // tables inside merge key by key
+  EXPECT_EQ(g["params"]["offset"].value<double>(), 1.0);
+  const toml::array& inputs = *g["inputs"].as_array();  // and named elements inside, too
+  ASSERT_EQ(inputs.size(), 2u);
+  EXPECT_EQ(inputs[0].as_table()->get_as<std::string>("unit")->get(), "mV");
+  EXPECT_EQ(inputs[1].as_table()->get_as<std::string>("name")->get(), "w");
+  EXPECT_EQ(plants[2].as_table()->get_as<std::string>("name")->get(), "h");
+}
+
+TEST_F(ScenarioFiles, TwoElementsOfOneNameInTheSameFileStayTwo) {
+  // Only an included file's element is refined: the same name twice in one file is the
+  // mistake the builder reports.
+  write("common.toml", "[[plant]]\nname = \"src\"\nmodel = \"source\"\n");
+  const auto main = write("main.toml",
+                          "include = \"common.toml\"\n"
+                          "[[plant]]\nname = \"g\"\nmodel = \"gain\"\n[[plant]]\nname = \"g\"\nmodel = \"gain\"\n");
+  const Scenario s = Scenario::load(main);
+  EXPECT_EQ(s.table()["plant"].as_array()->size(), 3u);
+  ScenarioBuilder builder;
+  register_basic_models(builder.models());
+  EXPECT_THROW(builder.build(s), Error);
+}
+
 TEST_F(ScenarioFiles, ErrorsInIncludedFilesPointThere) {
   write("common.toml", "[simulation]\nstop_time = \"5ms\"\nstep_size = \"1ms\"\n");
   const auto main = write("main.toml", "include = [\"common.toml\"]\n");

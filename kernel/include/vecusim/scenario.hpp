@@ -8,7 +8,8 @@
 //
 // Includes: `include = ["common.toml"]` at the top level, relative to the including file.
 // Tables are merged key by key, the including file winning for plain values; arrays of
-// tables ([[plant]], [[connect]], ...) are concatenated, included files first.
+// tables ([[plant]], [[connect]], ...) are concatenated, included files first, except that
+// an element with the `name` of an included file's element refines that element in place.
 // Overrides: "--set simulation.stop_time=10s" or "--set plant.vehicle.params.mass_kg=1900"
 // (an element of an array of tables is named by its `name` key or its index). The value is
 // read as TOML and, if it does not parse as TOML, as a string.
