@@ -73,5 +73,27 @@ TEST(Compare, ErrorsForMissingSignalsAndFiles) {
   EXPECT_THROW(compare_runs(a, test::fresh_dir("cmp-empty")), Error);
 }
 
+TEST(Compare, ARunWhoseTimesDoNotIncreaseIsRefusedWithItsLine) {
+  // Aligning by time needs every run's times strictly increasing: a repeated or earlier
+  // time (rows from two runs pasted together, a sorted-by-value export) would pair the
+  // wrong samples without a word.
+  const auto a = test::fresh_dir("cmp-t-a"), b = test::fresh_dir("cmp-t-b");
+  write_runs(a, b);
+  const auto expect_refused = [&](const std::string& csv, const std::string& message) {
+    test::write(b / "signals.csv", csv);
+    try {
+      compare_runs(a, b);
+      FAIL() << csv;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), errc::bad_input_file);
+      EXPECT_EQ(std::string(e.what()), (b / "signals.csv").string() + message);
+    }
+  };
+  expect_refused("time_s,same\n0,1\n0.001,2\n0.001,3\n",
+                 ":4: error: time_s 0.001 does not come after 0.001 on the line before");
+  expect_refused("time_s,same\n0,1\n0.002,2\n0.001,3\n",
+                 ":4: error: time_s 0.001 does not come after 0.002 on the line before");
+}
+
 }  // namespace
 }  // namespace vecusim::report

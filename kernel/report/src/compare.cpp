@@ -27,6 +27,11 @@ Run load_run(const std::filesystem::path& dir) {
   const auto t = run.table.column("time_s");
   if (!t) throw Error(errc::bad_input_file, fmt::format("{}: error: no time_s column", (dir / "signals.csv").string()));
   run.time = run.table.times(*t);
+  for (std::size_t i = 1; i < run.time.size(); ++i)
+    if (run.time[i] <= run.time[i - 1])
+      throw Error(errc::bad_input_file, fmt::format("{}:{}: error: time_s {} does not come after {} on the line before",
+                                                    run.table.file.string(), i + 2, run.table.rows[i][*t],
+                                                    run.table.rows[i - 1][*t]));
   std::ifstream summary(dir / "summary.json");
   if (summary) {
     try {
