@@ -1,26 +1,8 @@
 #include "frame_log.hpp"
 
-#include <iterator>
+#include "vecusim/csv_text.hpp"
 
 namespace vecusim::bus {
-
-void append_seconds(fmt::memory_buffer& out, Duration d) {
-  const std::int64_t ns = d.count();
-  const std::uint64_t magnitude = ns < 0 ? 0 - static_cast<std::uint64_t>(ns) : static_cast<std::uint64_t>(ns);
-  if (ns < 0) out.push_back('-');
-  fmt::format_to(std::back_inserter(out), "{}", magnitude / 1'000'000'000);
-  std::uint64_t rest = magnitude % 1'000'000'000;
-  if (rest == 0) return;
-  char digits[9];
-  for (int i = 8; i >= 0; --i) {
-    digits[i] = static_cast<char>('0' + rest % 10);
-    rest /= 10;
-  }
-  int used = 9;
-  while (digits[used - 1] == '0') --used;
-  out.push_back('.');
-  out.append(digits, digits + used);
-}
 
 std::string csv_field(std::string_view text) {
   if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
@@ -52,12 +34,13 @@ void FrameLog::on_frame(const Transmission& t) {
   static constexpr char hex[] = "0123456789ABCDEF";
   const CanFrame& f = t.frame;
   fmt::memory_buffer& buffer = file_->buffer();
-  auto out = std::back_inserter(buffer);
+  auto out = fmt::appender(buffer);
   buffer.append(bus_name_.data(), bus_name_.data() + bus_name_.size());
   buffer.push_back(',');
   const std::string& sender = senders_[t.sender.value];
   buffer.append(sender.data(), sender.data() + sender.size());
-  fmt::format_to(out, ",0x{:X},{},{},{},{},", f.id.value, f.id.extended ? 1 : 0, f.fd ? 1 : 0, f.brs ? 1 : 0, f.dlc);
+  fmt::format_to(out, FMT_COMPILE(",0x{:X},{},{},{},{},"), f.id.value, f.id.extended ? 1 : 0, f.fd ? 1 : 0,
+                 f.brs ? 1 : 0, f.dlc);
   for (std::uint8_t b : f.payload()) {
     buffer.push_back(hex[b >> 4]);
     buffer.push_back(hex[b & 15]);
@@ -68,7 +51,7 @@ void FrameLog::on_frame(const Transmission& t) {
   append_seconds(buffer, t.arbitration_start.time_since_epoch());
   buffer.push_back(',');
   append_seconds(buffer, t.end.time_since_epoch());
-  fmt::format_to(out, ",{},{},{}\n", t.bits.total, t.bits.all_stuff(), t.attempts);
+  fmt::format_to(out, FMT_COMPILE(",{},{},{}\n"), t.bits.total, t.bits.all_stuff(), t.attempts);
   file_->flush_if_full();
 }
 

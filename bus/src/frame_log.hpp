@@ -15,9 +15,6 @@
 
 namespace vecusim::bus {
 
-/// Appends format_seconds(d) to `out`, exactly the same text, without allocating.
-void append_seconds(fmt::memory_buffer& out, Duration d);
-
 /// The one can_frames.csv of a run, shared by all buses of a scenario: lines of all buses
 /// in the order their frames end.
 class FrameLogFile {

@@ -2,6 +2,7 @@
 // signal, one row per recording instant. Buffered; the stream belongs to ResultFiles.
 #pragma once
 
+#include <cstdint>
 #include <ostream>
 #include <vector>
 
@@ -21,9 +22,18 @@ class SampleRecorder {
   void flush();
 
  private:
+  // A column's last value and its text: a signal that holds its value (a lane, a torque
+  // of zero, a limit) costs a copy instead of a float's conversion to text.
+  struct LastText {
+    std::uint64_t bits = 0;
+    std::uint8_t size = 0;  // 0: nothing written yet
+    char text[31];
+  };
+
   const SignalStore& store_;
   std::vector<SignalId> columns_;
   std::vector<SignalType> types_;
+  std::vector<LastText> last_;
   std::ostream& out_;
   fmt::memory_buffer buffer_;
 };

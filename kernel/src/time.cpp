@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "vecusim/csv_text.hpp"
 #include "vecusim/error.hpp"
 
 namespace vecusim {
@@ -118,16 +119,28 @@ std::string format(Duration d) {
 
 std::string format(TimePoint t) { return format(t.time_since_epoch()); }
 
-std::string format_seconds(Duration d) {
+void append_seconds(fmt::memory_buffer& out, Duration d) {
   const std::int64_t ns = d.count();
   const std::uint64_t magnitude = ns < 0 ? 0 - static_cast<std::uint64_t>(ns) : static_cast<std::uint64_t>(ns);
-  const std::uint64_t whole = magnitude / 1'000'000'000;
-  const std::uint64_t rest = magnitude % 1'000'000'000;
-  const char* sign = ns < 0 ? "-" : "";
-  if (rest == 0) return fmt::format("{}{}", sign, whole);
-  std::string decimals = fmt::format("{:09}", rest);
-  while (decimals.back() == '0') decimals.pop_back();
-  return fmt::format("{}{}.{}", sign, whole, decimals);
+  if (ns < 0) out.push_back('-');
+  append_number(out, magnitude / 1'000'000'000);
+  std::uint64_t rest = magnitude % 1'000'000'000;
+  if (rest == 0) return;
+  char digits[9];
+  for (int i = 8; i >= 0; --i) {
+    digits[i] = static_cast<char>('0' + rest % 10);
+    rest /= 10;
+  }
+  int used = 9;
+  while (digits[used - 1] == '0') --used;
+  out.push_back('.');
+  out.append(digits, digits + used);
+}
+
+std::string format_seconds(Duration d) {
+  fmt::memory_buffer out;
+  append_seconds(out, d);
+  return fmt::to_string(out);
 }
 
 Duration from_seconds(double seconds) {

@@ -9,7 +9,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "frame_log.hpp"  // internal: the CSV writer
 #include "vecusim/bus/can_bus_component.hpp"
 #include "vecusim/bus/scenario_section.hpp"
 #include "vecusim/error.hpp"
@@ -384,15 +383,6 @@ TEST(BusScenario, BuildingAgainGivesTheSameFramesEachTime) {
     system.reset();
     system = builder.build(scenario);
     expect_both_buses(frames_of_100ms(*system, dir), build);
-  }
-}
-
-TEST(FrameLog, SecondsAreFormattedLikeTheKernel) {
-  for (std::int64_t ns : {0ll, 1ll, 999ll, 1'000'000'000ll, 1'500'000'000ll, 254'000ll, 123'456'789'012ll, -1'000ll,
-                          -2'000'000'001ll}) {
-    fmt::memory_buffer b;
-    append_seconds(b, Duration{ns});
-    EXPECT_EQ(std::string(b.data(), b.size()), format_seconds(Duration{ns})) << ns;
   }
 }
 

@@ -1,9 +1,14 @@
 #include "vecusim/time.hpp"
 
+#include <bit>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "vecusim/csv_text.hpp"
 #include "vecusim/error.hpp"
 
 namespace vecusim {
@@ -85,6 +90,39 @@ TEST(TimeFormat, SecondsAreExactDecimals) {
   EXPECT_EQ(format_seconds(Duration{1'000'000'001}), "1.000000001");
   EXPECT_EQ(format_seconds(12s), "12");
   EXPECT_EQ(format_seconds(-1500ms), "-1.5");
+}
+
+TEST(TimeFormat, SecondsAppendedToABufferAreTheSameText) {
+  fmt::memory_buffer b;
+  const std::int64_t cases[] = {0, 1, 999, 1'000'000'000, 254'000, -1'000, -2'000'000'001,
+                                std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::min()};
+  for (std::int64_t ns : cases) {
+    append_seconds(b, Duration{ns});
+    b.push_back(' ');
+  }
+  EXPECT_EQ(fmt::to_string(b),
+            "0 0.000000001 0.000000999 1 0.000254 -0.000001 -2.000000001 9223372036.854775807 -9223372036.854775808 ");
+}
+
+TEST(CsvText, NumbersAreTheShortestTextThatReadsBack) {
+  fmt::memory_buffer b;
+  for (double v : {0.0, -0.0, 0.1, 1.5, -2.25, 1e-5, 100000.0, 1e16, 1.0 / 3.0, 5e-324})
+    append_number(b, v), b.push_back(' ');
+  append_number(b, std::int64_t{-42});
+  b.push_back(' ');
+  append_number(b, std::uint64_t{18446744073709551615u});
+  EXPECT_EQ(fmt::to_string(b), "0 -0 0.1 1.5 -2.25 1e-05 100000 1e+16 0.3333333333333333 5e-324 -42 18446744073709551615");
+  // And every double reads back as itself, with the text the files always had.
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 10'000; ++i) {
+    const double v = std::bit_cast<double>(rng());
+    if (!std::isfinite(v)) continue;
+    b.clear();
+    append_number(b, v);
+    const std::string text = fmt::to_string(b);
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+    EXPECT_EQ(text, fmt::format("{}", v));
+  }
 }
 
 TEST(TimeConvert, SecondsAtTheEdges) {
