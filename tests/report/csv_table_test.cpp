@@ -13,12 +13,28 @@ TEST(CsvTable, ReadsHeaderRowsNumbersAndExactTimes) {
   test::write(dir / "s.csv", "time_s,a,\"b,c\"\r\n0,1.5,x\r\n0.001,-2e3,\"y\"\"z\"\r\n");
   const CsvTable t = read_csv(dir / "s.csv");
   ASSERT_EQ(t.header, (std::vector<std::string>{"time_s", "a", "b,c"}));
-  ASSERT_EQ(t.rows.size(), 2u);
-  EXPECT_EQ(t.rows[1][2], "y\"z");
+  ASSERT_EQ(t.row_count(), 2u);
+  EXPECT_EQ(t.field(0, 0), "0");
+  EXPECT_EQ(t.field(0, 2), "x");
+  EXPECT_EQ(t.field(1, 1), "-2e3");
+  EXPECT_EQ(t.field(1, 2), "y\"z");
   EXPECT_EQ(t.numbers(1), (std::vector<double>{1.5, -2000.0}));
   EXPECT_EQ(t.times(0), (std::vector<TimePoint>{time_zero, time_zero + std::chrono::milliseconds(1)}));
   EXPECT_EQ(t.column("b,c"), 2u);
   EXPECT_EQ(t.column("nope"), std::nullopt);
+}
+
+TEST(CsvTable, EmptyFieldsAreEmptyWhereverTheyAre) {
+  const auto dir = test::fresh_dir("csv-empty");
+  test::write(dir / "e.csv", "a,b\n,1\n2,\n,\n");
+  const CsvTable t = read_csv(dir / "e.csv");
+  ASSERT_EQ(t.row_count(), 3u);
+  EXPECT_EQ(t.field(0, 0), "");
+  EXPECT_EQ(t.field(0, 1), "1");
+  EXPECT_EQ(t.field(1, 0), "2");
+  EXPECT_EQ(t.field(1, 1), "");
+  EXPECT_EQ(t.field(2, 0), "");
+  EXPECT_EQ(t.field(2, 1), "");
 }
 
 std::string error_of(const std::function<void()>& f) {

@@ -30,8 +30,8 @@ Run load_run(const std::filesystem::path& dir) {
   for (std::size_t i = 1; i < run.time.size(); ++i)
     if (run.time[i] <= run.time[i - 1])
       throw Error(errc::bad_input_file, fmt::format("{}:{}: error: time_s {} does not come after {} on the line before",
-                                                    run.table.file.string(), i + 2, run.table.rows[i][*t],
-                                                    run.table.rows[i - 1][*t]));
+                                                    run.table.file.string(), i + 2, run.table.field(i, *t),
+                                                    run.table.field(i - 1, *t)));
   std::ifstream summary(dir / "summary.json");
   if (summary) {
     try {

@@ -12,27 +12,38 @@ namespace vecusim::report {
 namespace {
 
 struct Collector {
-  CsvTable* table;
-  std::vector<std::string> row;
+  CsvTable* table = nullptr;
+  bool in_header = true;
+  std::size_t fields = 0;  // of the current row
   std::size_t line = 0;
   std::string error;
 
   static void on_field(void* data, std::size_t size, void* self) {
-    static_cast<Collector*>(self)->row.emplace_back(static_cast<const char*>(data), size);
+    auto& c = *static_cast<Collector*>(self);
+    const auto* text = static_cast<const char*>(data);
+    if (c.in_header) {
+      c.table->header.emplace_back(text, size);
+    } else {
+      c.table->text.append(text, size);
+      c.table->field_ends.push_back(c.table->text.size());
+    }
+    ++c.fields;
   }
   static void on_row(int, void* self) {
     auto& c = *static_cast<Collector*>(self);
     ++c.line;
-    if (c.table->header.empty() && c.line == 1) {
-      c.table->header = std::move(c.row);
-    } else if (c.row.size() != c.table->header.size()) {
+    CsvTable& t = *c.table;
+    if (c.in_header) {
+      c.in_header = false;
+    } else if (c.fields != t.header.size()) {
       if (c.error.empty())
-        c.error = fmt::format("{}:{}: error: {} fields, but the header has {}", c.table->file.string(), c.line,
-                              c.row.size(), c.table->header.size());
-    } else {
-      c.table->rows.push_back(std::move(c.row));
+        c.error = fmt::format("{}:{}: error: {} fields, but the header has {}", t.file.string(), c.line, c.fields,
+                              t.header.size());
+      // The row is dropped: its fields come off the end again.
+      t.field_ends.resize(t.field_ends.size() - c.fields);
+      t.text.resize(t.field_ends.empty() ? 0 : t.field_ends.back());
     }
-    c.row.clear();
+    c.fields = 0;
   }
 };
 
@@ -46,9 +57,9 @@ std::optional<std::size_t> CsvTable::column(std::string_view name) const {
 
 std::vector<double> CsvTable::numbers(std::size_t col) const {
   std::vector<double> out;
-  out.reserve(rows.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const std::string& f = rows[r][col];
+  out.reserve(row_count());
+  for (std::size_t r = 0; r < row_count(); ++r) {
+    const std::string_view f = field(r, col);
     double v = 0;
     const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
     if (ec != std::errc() || end != f.data() + f.size())
@@ -61,10 +72,10 @@ std::vector<double> CsvTable::numbers(std::size_t col) const {
 
 std::vector<TimePoint> CsvTable::times(std::size_t col) const {
   std::vector<TimePoint> out;
-  out.reserve(rows.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) {
+  out.reserve(row_count());
+  for (std::size_t r = 0; r < row_count(); ++r) {
     try {
-      out.push_back(time_zero + parse_duration(rows[r][col] + "s"));
+      out.push_back(time_zero + parse_duration(std::string(field(r, col)) + "s"));
     } catch (const Error& e) {
       throw Error(errc::bad_input_file,
                   fmt::format("{}:{}: error: column '{}': {}", file.string(), r + 2, header[col], e.what()));
@@ -78,7 +89,8 @@ CsvTable read_csv(const std::filesystem::path& file) {
   if (!in) throw Error(errc::bad_input_file, fmt::format("error: cannot read '{}'", file.string()));
   CsvTable table;
   table.file = file;
-  Collector collector{&table, {}, 0, {}};
+  Collector collector;
+  collector.table = &table;
   csv_parser parser;
   if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) throw std::bad_alloc();
   std::vector<char> buffer(1 << 16);

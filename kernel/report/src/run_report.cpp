@@ -88,7 +88,7 @@ std::string frames_section(const std::filesystem::path& file, const nlohmann::js
                     end = need("t_end");
   const auto q = t.numbers(queued), a = t.numbers(start), e = t.numbers(end);
   std::map<std::string, std::vector<std::size_t>> by_bus;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) by_bus[t.rows[r][bus]].push_back(r);
+  for (std::size_t r = 0; r < t.row_count(); ++r) by_bus[std::string(t.field(r, bus))].push_back(r);
 
   const double run_end = summary.value("sim_time_s", e.empty() ? 1.0 : *std::max_element(e.begin(), e.end()));
   std::string html = "<h2>Bus load over time</h2>\n";
@@ -112,7 +112,7 @@ std::string frames_section(const std::filesystem::path& file, const nlohmann::js
   html += "<h2>Response times per CAN id</h2>\n<p class=\"note\">Queued to end of frame.</p>\n";
   for (const auto& [name, rows] : by_bus) {
     std::map<std::string, std::vector<double>> by_id;
-    for (std::size_t r : rows) by_id[t.rows[r][id]].push_back((e[r] - q[r]) * 1e6);
+    for (std::size_t r : rows) by_id[std::string(t.field(r, id))].push_back((e[r] - q[r]) * 1e6);
     std::vector<std::pair<std::string, std::vector<double>>> ids(by_id.begin(), by_id.end());
     std::stable_sort(ids.begin(), ids.end(), [](const auto& x, const auto& y) { return x.second.size() > y.second.size(); });
     const std::size_t shown = std::min(ids.size(), static_cast<std::size_t>(std::max(0, options.max_ids)));

@@ -15,7 +15,19 @@ namespace vecusim::report {
 struct CsvTable {
   std::filesystem::path file;
   std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;  // every row has header.size() fields
+  // The data rows' fields, row by row, each of header.size() fields: their bytes one after
+  // the other in `text`, and where each ends. One buffer for the whole file, not a string
+  // per field: a run's signals.csv has a million fields.
+  std::string text;
+  std::vector<std::size_t> field_ends;
+
+  std::size_t row_count() const noexcept { return header.empty() ? 0 : field_ends.size() / header.size(); }
+  /// Field `column` of data row `row` (row 0 is the line after the header).
+  std::string_view field(std::size_t row, std::size_t column) const noexcept {
+    const std::size_t k = row * header.size() + column;
+    const std::size_t begin = k == 0 ? 0 : field_ends[k - 1];
+    return std::string_view(text).substr(begin, field_ends[k] - begin);
+  }
 
   std::optional<std::size_t> column(std::string_view name) const;
   /// The column as numbers; throws vecusim::Error (bad_input_file) naming file, line and
