@@ -1,5 +1,6 @@
 add_library(vecusim_kernel
   src/config.cpp
+  src/csv_text.cpp
   src/models/basic_models.cpp
   src/error.cpp
   src/event_queue.cpp

@@ -1,5 +1,7 @@
 #include "frame_log.hpp"
 
+#include <algorithm>
+
 #include "vecusim/csv_text.hpp"
 
 namespace vecusim::bus {
@@ -33,25 +35,30 @@ void FrameLog::on_frame(const Transmission& t) {
     senders_.push_back(csv_field(const_cast<CanBus*>(bus_)->device(NodeIndex{static_cast<std::uint32_t>(senders_.size())}).name()));
   static constexpr char hex[] = "0123456789ABCDEF";
   const CanFrame& f = t.frame;
-  fmt::memory_buffer& buffer = file_->buffer();
-  auto out = fmt::appender(buffer);
-  buffer.append(bus_name_.data(), bus_name_.data() + bus_name_.size());
-  buffer.push_back(',');
   const std::string& sender = senders_[t.sender.value];
-  buffer.append(sender.data(), sender.data() + sender.size());
-  fmt::format_to(out, FMT_COMPILE(",0x{:X},{},{},{},{},"), f.id.value, f.id.extended ? 1 : 0, f.fd ? 1 : 0,
-                 f.brs ? 1 : 0, f.dlc);
+  // The row is written into room for its longest form: the names, 128 hex digits of data,
+  // and 11 numbers and 13 commas, none longer than max_number_text.
+  fmt::memory_buffer& buffer = file_->buffer();
+  const std::size_t start = buffer.size();
+  buffer.resize(start + bus_name_.size() + sender.size() + 2 * 64 + 24 * (max_number_text + 1));
+  char* p = buffer.data() + start;
+  p = std::copy(bus_name_.begin(), bus_name_.end(), p);
+  *p++ = ',';
+  p = std::copy(sender.begin(), sender.end(), p);
+  p = fmt::format_to(p, FMT_COMPILE(",0x{:X},{},{},{},{},"), f.id.value, f.id.extended ? 1 : 0, f.fd ? 1 : 0,
+                     f.brs ? 1 : 0, f.dlc);
   for (std::uint8_t b : f.payload()) {
-    buffer.push_back(hex[b >> 4]);
-    buffer.push_back(hex[b & 15]);
+    *p++ = hex[b >> 4];
+    *p++ = hex[b & 15];
   }
-  buffer.push_back(',');
-  append_seconds(buffer, t.queued.time_since_epoch());
-  buffer.push_back(',');
-  append_seconds(buffer, t.arbitration_start.time_since_epoch());
-  buffer.push_back(',');
-  append_seconds(buffer, t.end.time_since_epoch());
-  fmt::format_to(out, FMT_COMPILE(",{},{},{}\n"), t.bits.total, t.bits.all_stuff(), t.attempts);
+  *p++ = ',';
+  p = write_seconds(p, t.queued.time_since_epoch());
+  *p++ = ',';
+  p = write_seconds(p, t.arbitration_start.time_since_epoch());
+  *p++ = ',';
+  p = write_seconds(p, t.end.time_since_epoch());
+  p = fmt::format_to(p, FMT_COMPILE(",{},{},{}\n"), t.bits.total, t.bits.all_stuff(), t.attempts);
+  buffer.resize(static_cast<std::size_t>(p - buffer.data()));
   file_->flush_if_full();
 }
 

@@ -1,6 +1,7 @@
 #include "sample_recorder.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <iterator>
 
 #include "vecusim/csv_text.hpp"
@@ -19,28 +20,32 @@ SampleRecorder::SampleRecorder(const SignalStore& store, std::vector<SignalId> c
 }
 
 void SampleRecorder::sample(TimePoint t) {
-  append_seconds(buffer_, t.time_since_epoch());
+  // Room for the longest row, and for whole-size copies of held texts (a copy of constant
+  // size is a few moves, where one of the text's own size is a call).
+  const std::size_t start = buffer_.size();
+  buffer_.resize(start + (columns_.size() + 1) * (1 + max_number_text) + 1);
+  char* p = write_seconds(buffer_.data() + start, t.time_since_epoch());
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     const std::uint64_t bits = store_.bits(columns_[i]);
-    buffer_.push_back(',');
+    *p++ = ',';
     LastText& last = last_[i];
     if (last.size != 0 && last.bits == bits) {
-      buffer_.append(last.text, last.text + last.size);
+      std::memcpy(p, last.text, sizeof last.text);
+      p += last.size;
       continue;
     }
-    const std::size_t start = buffer_.size();
+    char* const field = p;
     switch (types_[i]) {
-      case SignalType::real: append_number(buffer_, from_bits<double>(bits)); break;
-      case SignalType::integer: append_number(buffer_, from_bits<std::int64_t>(bits)); break;
-      case SignalType::boolean: buffer_.push_back(bits != 0 ? '1' : '0'); break;
+      case SignalType::real: p = write_number(p, from_bits<double>(bits)); break;
+      case SignalType::integer: p = write_number(p, from_bits<std::int64_t>(bits)); break;
+      case SignalType::boolean: *p++ = bits != 0 ? '1' : '0'; break;
     }
-    // At most 24 characters ("-2.2250738585072014e-308"; an int64 takes 20).
-    const std::size_t size = buffer_.size() - start;
     last.bits = bits;
-    last.size = size <= sizeof last.text ? static_cast<std::uint8_t>(size) : 0;
-    std::copy_n(buffer_.data() + start, last.size, last.text);
+    last.size = static_cast<std::uint8_t>(p - field);
+    std::memcpy(last.text, field, sizeof last.text);
   }
-  buffer_.push_back('\n');
+  *p++ = '\n';
+  buffer_.resize(static_cast<std::size_t>(p - buffer_.data()));
   if (buffer_.size() > (1u << 16)) flush();
 }
 

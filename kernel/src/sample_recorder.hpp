@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "vecusim/csv_text.hpp"
 #include "vecusim/signal.hpp"
 #include "vecusim/time.hpp"
 
@@ -26,8 +27,8 @@ class SampleRecorder {
   // of zero, a limit) costs a copy instead of a float's conversion to text.
   struct LastText {
     std::uint64_t bits = 0;
+    char text[max_number_text];
     std::uint8_t size = 0;  // 0: nothing written yet
-    char text[31];
   };
 
   const SignalStore& store_;

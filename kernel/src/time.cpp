@@ -119,24 +119,6 @@ std::string format(Duration d) {
 
 std::string format(TimePoint t) { return format(t.time_since_epoch()); }
 
-void append_seconds(fmt::memory_buffer& out, Duration d) {
-  const std::int64_t ns = d.count();
-  const std::uint64_t magnitude = ns < 0 ? 0 - static_cast<std::uint64_t>(ns) : static_cast<std::uint64_t>(ns);
-  if (ns < 0) out.push_back('-');
-  append_number(out, magnitude / 1'000'000'000);
-  std::uint64_t rest = magnitude % 1'000'000'000;
-  if (rest == 0) return;
-  char digits[9];
-  for (int i = 8; i >= 0; --i) {
-    digits[i] = static_cast<char>('0' + rest % 10);
-    rest /= 10;
-  }
-  int used = 9;
-  while (digits[used - 1] == '0') --used;
-  out.push_back('.');
-  out.append(digits, digits + used);
-}
-
 std::string format_seconds(Duration d) {
   fmt::memory_buffer out;
   append_seconds(out, d);

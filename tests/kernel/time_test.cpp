@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -123,6 +124,56 @@ TEST(CsvText, NumbersAreTheShortestTextThatReadsBack) {
     EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
     EXPECT_EQ(text, fmt::format("{}", v));
   }
+}
+
+// fmt's runtime "{}" is the reference: the files always had its text.
+TEST(CsvText, DoublesHaveFmtsTextInEveryRange) {
+  auto text_of = [](double v) {
+    fmt::memory_buffer b;
+    append_number(b, v);
+    return fmt::to_string(b);
+  };
+  std::vector<double> values = {std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(),
+                                9007199254740992.0, 9007199254740993.0, 123456789012345680.0, 0.5, 33.0, 1e100, 1e-100};
+  // Both sides of where fixed notation ends (1e-4 and 1e16) and of the powers of ten between.
+  for (int e = -6; e <= 18; ++e) {
+    const double p = std::pow(10.0, e);
+    for (double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 1e300), 1.5 * p, 9.999 * p, 2.0 / 3.0 * p}) {
+      values.push_back(v);
+      values.push_back(-v);
+    }
+  }
+  // Magnitudes spread evenly over 1e-8 .. 1e20, and integers.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> decade(-8.0, 20.0);
+  for (int i = 0; i < 100'000; ++i) values.push_back(std::pow(10.0, decade(rng)));
+  for (int i = 0; i < 10'000; ++i) values.push_back(static_cast<double>(rng() >> (rng() % 64)));
+  for (double v : values) EXPECT_EQ(text_of(v), fmt::format("{}", v)) << fmt::format("{:a}", v);
+}
+
+TEST(TimeFormat, SecondsHaveEveryDecimalThatIsNotATrailingZero) {
+  auto text_of = [](Duration d) {
+    fmt::memory_buffer b;
+    append_seconds(b, d);
+    return fmt::to_string(b);
+  };
+  EXPECT_EQ(text_of(Duration{0}), "0");
+  EXPECT_EQ(text_of(Duration{1}), "0.000000001");
+  EXPECT_EQ(text_of(Duration{-1}), "-0.000000001");
+  EXPECT_EQ(text_of(Duration{1'000'000'000}), "1");
+  EXPECT_EQ(text_of(Duration{1'010'000'000}), "1.01");
+  EXPECT_EQ(text_of(Duration{59'999'999'999}), "59.999999999");
+  EXPECT_EQ(text_of(Duration{1'000'000}), "0.001");
+  EXPECT_EQ(text_of(Duration{120'000'000}), "0.12");
+  EXPECT_EQ(text_of(Duration{1'000}), "0.000001");
+  EXPECT_EQ(text_of(Duration{1'500}), "0.0000015");
+  EXPECT_EQ(text_of(Duration{10'000'000'000}), "10");
+  EXPECT_EQ(text_of(Duration{100'250'000'000}), "100.25");
+  EXPECT_EQ(text_of(Duration{99'000'100'000}), "99.0001");
+  EXPECT_EQ(text_of(Duration{std::numeric_limits<std::int64_t>::max()}), "9223372036.854775807");
+  EXPECT_EQ(text_of(Duration{std::numeric_limits<std::int64_t>::min()}), "-9223372036.854775808");
 }
 
 TEST(TimeConvert, SecondsAtTheEdges) {
