@@ -1,7 +1,9 @@
 #include "vecusim/report/csv_table.hpp"
 
 #include <charconv>
+#include <cstring>
 #include <fstream>
+#include <string_view>
 
 #include <csv.h>
 #include <fmt/format.h>
@@ -11,21 +13,31 @@
 namespace vecusim::report {
 namespace {
 
+// What libcsv (or split_plain) reports, into the table. The fields' bytes go one after the
+// other into table->text: appended, or, when the text is the file itself (in_place), moved
+// down over what was read already.
 struct Collector {
   CsvTable* table = nullptr;
+  bool in_place = false;
   bool in_header = true;
   std::size_t fields = 0;  // of the current row
   std::size_t line = 0;
+  std::size_t used = 0;  // bytes of table->text that hold fields
   std::string error;
 
   static void on_field(void* data, std::size_t size, void* self) {
     auto& c = *static_cast<Collector*>(self);
+    CsvTable& t = *c.table;
     const auto* text = static_cast<const char*>(data);
     if (c.in_header) {
-      c.table->header.emplace_back(text, size);
+      t.header.emplace_back(text, size);
     } else {
-      c.table->text.append(text, size);
-      c.table->field_ends.push_back(c.table->text.size());
+      if (c.in_place)
+        std::memmove(t.text.data() + c.used, text, size);
+      else
+        t.text.append(text, size);
+      c.used += size;
+      t.field_ends.push_back(c.used);
     }
     ++c.fields;
   }
@@ -35,13 +47,10 @@ struct Collector {
     CsvTable& t = *c.table;
     if (c.in_header) {
       c.in_header = false;
-    } else if (c.fields != t.header.size()) {
-      if (c.error.empty())
-        c.error = fmt::format("{}:{}: error: {} fields, but the header has {}", t.file.string(), c.line, c.fields,
-                              t.header.size());
-      // The row is dropped: its fields come off the end again.
-      t.field_ends.resize(t.field_ends.size() - c.fields);
-      t.text.resize(t.field_ends.empty() ? 0 : t.field_ends.back());
+    } else if (c.fields != t.header.size() && c.error.empty()) {
+      // The first one is reported (read_csv throws); the table is not used then.
+      c.error = fmt::format("{}:{}: error: {} fields, but the header has {}", t.file.string(), c.line, c.fields,
+                            t.header.size());
     }
     c.fields = 0;
   }
@@ -84,29 +93,68 @@ std::vector<TimePoint> CsvTable::times(std::size_t col) const {
   return out;
 }
 
+namespace {
+
+// A file without quotes, spaces, tabs or carriage returns, which is what a run writes, is
+// split at every comma and line feed: that is what RFC 4180 and libcsv make of such a file
+// (blank lines skipped), at a fraction of libcsv's cost per byte, and in place.
+bool is_plain(std::string_view content) noexcept {
+  for (char special : {'"', ' ', '\t', '\r'})
+    if (std::memchr(content.data(), special, content.size()) != nullptr) return false;
+  return true;
+}
+
+void split_plain(std::string_view content, Collector& c) {
+  const char* p = content.data();
+  const char* const end = p + content.size();
+  while (p != end) {
+    if (*p == '\n') {  // a blank line: no row
+      ++p;
+      continue;
+    }
+    for (;;) {  // the fields of one line
+      const char* field = p;
+      while (p != end && *p != ',' && *p != '\n') ++p;
+      Collector::on_field(const_cast<char*>(field), static_cast<std::size_t>(p - field), &c);
+      if (p == end || *p++ == '\n') break;
+    }
+    Collector::on_row('\n', &c);
+  }
+}
+
+}  // namespace
+
 CsvTable read_csv(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(errc::bad_input_file, fmt::format("error: cannot read '{}'", file.string()));
   CsvTable table;
   table.file = file;
+  std::string& content = table.text;
+  for (std::size_t size = 0; in; content.resize(size)) {
+    content.resize(size + (std::size_t{1} << 20));
+    in.read(content.data() + size, static_cast<std::streamsize>(content.size() - size));
+    size += static_cast<std::size_t>(in.gcount());
+  }
   Collector collector;
   collector.table = &table;
-  csv_parser parser;
-  if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) throw std::bad_alloc();
-  std::vector<char> buffer(1 << 16);
-  bool ok = true;
-  while (ok && in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const auto n = static_cast<std::size_t>(in.gcount());
-    if (n == 0) break;
-    ok = csv_parse(&parser, buffer.data(), n, &Collector::on_field, &Collector::on_row, &collector) == n;
+  if (is_plain(content)) {
+    collector.in_place = true;
+    split_plain(content, collector);
+    table.text.resize(collector.used);
+  } else {
+    const std::string file_text = std::move(content);
+    table.text.clear();
+    csv_parser parser;
+    if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) throw std::bad_alloc();
+    bool ok = csv_parse(&parser, file_text.data(), file_text.size(), &Collector::on_field, &Collector::on_row,
+                        &collector) == file_text.size();
+    if (ok) ok = csv_fini(&parser, &Collector::on_field, &Collector::on_row, &collector) == 0;
+    const std::string parse_error = ok ? "" : csv_strerror(csv_error(&parser));
+    csv_free(&parser);
+    if (!ok)
+      throw Error(errc::bad_input_file,
+                  fmt::format("{}:{}: error: not valid CSV: {}", file.string(), collector.line + 1, parse_error));
   }
-  if (ok) ok = csv_fini(&parser, &Collector::on_field, &Collector::on_row, &collector) == 0;
-  const std::string parse_error = ok ? "" : csv_strerror(csv_error(&parser));
-  csv_free(&parser);
-  if (!ok)
-    throw Error(errc::bad_input_file,
-                fmt::format("{}:{}: error: not valid CSV: {}", file.string(), collector.line + 1, parse_error));
   if (!collector.error.empty()) throw Error(errc::bad_input_file, collector.error);
   if (table.header.empty()) throw Error(errc::bad_input_file, fmt::format("{}: error: empty file", file.string()));
   return table;

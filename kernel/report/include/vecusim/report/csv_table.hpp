@@ -1,5 +1,7 @@
 // Reading the CSV files a run writes (signals.csv, can_frames.csv) back, for reports and
-// comparisons. Parsing is done by libcsv, so quoting and line endings follow RFC 4180.
+// comparisons. Quoting and line endings follow RFC 4180: a file with quotes, spaces, tabs
+// or carriage returns is parsed by libcsv; one without, which is what a run writes, is split
+// at its commas and line feeds directly, with the same result.
 #pragma once
 
 #include <filesystem>
