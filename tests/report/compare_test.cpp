@@ -61,6 +61,21 @@ TEST(Compare, MaxRmsAndShiftPerSignal) {
   EXPECT_NE(html.find("<h2>delayed</h2>"), std::string::npos);
 }
 
+TEST(Compare, AMacroStepThatIsNotKnownIsNotPrintedAsZero) {
+  // No summary.json and a single common sample: neither tells the macro step.
+  const auto a = test::fresh_dir("cmp-one-a"), b = test::fresh_dir("cmp-one-b");
+  test::write(a / "signals.csv", "time_s,x\n0,1\n");
+  test::write(b / "signals.csv", "time_s,x\n0,2\n");
+  const Comparison c = compare_runs(a, b);
+  EXPECT_EQ(c.macro_step_s, 0.0);
+  EXPECT_EQ(comparison_text(c).substr(0, comparison_text(c).find('\n')),
+            "1 samples in common, macro step unknown (no summary.json): shifts in samples");
+  EXPECT_TRUE(nlohmann::json::parse(comparison_json(c))["macro_step_s"].is_null());
+  // With a summary the step is its own.
+  test::write(a / "summary.json", "{\"macro_step_s\": 0.002}");
+  EXPECT_EQ(comparison_text(compare_runs(a, b)).substr(0, 38), "1 samples in common, macro step 0.002 ");
+}
+
 TEST(Compare, ErrorsForMissingSignalsAndFiles) {
   const auto a = test::fresh_dir("cmp-e-a"), b = test::fresh_dir("cmp-e-b");
   write_runs(a, b);

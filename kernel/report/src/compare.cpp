@@ -153,7 +153,7 @@ std::string comparison_json(const Comparison& c) {
   j["run_a"] = c.run_a.string();
   j["run_b"] = c.run_b.string();
   j["samples"] = c.samples;
-  j["macro_step_s"] = c.macro_step_s;
+  j["macro_step_s"] = c.macro_step_s > 0 ? nlohmann::json(c.macro_step_s) : nlohmann::json(nullptr);
   j["sample_interval_s"] = c.sample_interval_s;
   j["only_in_a"] = c.only_in_a;
   j["only_in_b"] = c.only_in_b;
@@ -171,7 +171,10 @@ std::string comparison_json(const Comparison& c) {
 std::string comparison_text(const Comparison& c) {
   std::size_t width = 6;
   for (const auto& d : c.signals) width = std::max(width, d.name.size());
-  std::string out = fmt::format("{} samples in common, macro step {} s\n", c.samples, c.macro_step_s);
+  std::string out = c.macro_step_s > 0
+                        ? fmt::format("{} samples in common, macro step {} s\n", c.samples, c.macro_step_s)
+                        : fmt::format("{} samples in common, macro step unknown (no summary.json): shifts in samples\n",
+                                      c.samples);
   out += fmt::format("{:<{}}  {:>12}  {:>10}  {:>12}  {:>6}\n", "signal", width, "max |d|", "at t [s]", "rms d", "shift");
   for (const auto& d : c.signals)
     out += fmt::format("{:<{}}  {:>12.6g}  {:>10.6g}  {:>12.6g}  {:>6}\n", d.name, width, d.max_abs, d.time_of_max_s,

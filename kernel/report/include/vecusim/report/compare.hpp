@@ -24,7 +24,9 @@ struct SignalDifference {
 struct Comparison {
   std::filesystem::path run_a, run_b;
   std::size_t samples = 0;     ///< common time stamps
-  double macro_step_s = 0;     ///< from run A's summary.json (sample interval if it has none)
+  /// From run A's summary.json, else the sample interval; 0 when neither is known (no
+  /// summary and a single common sample): shifts are then counted in samples.
+  double macro_step_s = 0;
   double sample_interval_s = 0;
   std::vector<SignalDifference> signals;
   std::vector<std::string> only_in_a, only_in_b;
