@@ -118,8 +118,9 @@ TEST(CsvTable, PlainFilesReadAsLibcsvReadsThem) {
       continue;
     }
     EXPECT_EQ(plain.header, quoted.header);
-    EXPECT_EQ(plain.text, quoted.text) << body;
-    EXPECT_EQ(plain.field_ends, quoted.field_ends) << body;
+    ASSERT_EQ(plain.row_count(), quoted.row_count()) << body;
+    for (std::size_t r = 0; r < plain.row_count(); ++r)
+      for (std::size_t k = 0; k < plain.header.size(); ++k) EXPECT_EQ(plain.field(r, k), quoted.field(r, k)) << body;
   }
   EXPECT_GT(errors, 20);  // rows of the wrong length were among them
 
@@ -136,6 +137,12 @@ TEST(CsvTable, PlainFilesReadAsLibcsvReadsThem) {
   EXPECT_EQ(second_field("tabs.csv", "a,b\n1,\t2\t\n"), "2");
   EXPECT_EQ(second_field("crlf.csv", "a,b\r\n1,2\r\n"), "2");
   EXPECT_EQ(second_field("quotes.csv", "a,b\n1,\"2,3\"\n"), "2,3");
+  // A blank line after the first row: libcsv reads the whole file again.
+  test::write(dir / "blank.csv", "h0,h1\na,b\n\nc,d\n");
+  const CsvTable blank = read_csv(dir / "blank.csv");
+  ASSERT_EQ(blank.row_count(), 2u);
+  EXPECT_EQ(blank.field(0, 0), "a");
+  EXPECT_EQ(blank.field(1, 1), "d");
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 #include "vecusim/report/csv_table.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <string_view>
 
 #include <csv.h>
@@ -13,16 +16,15 @@
 namespace vecusim::report {
 namespace {
 
-// What libcsv (or split_plain) reports, into the table. The fields' bytes go one after the
-// other into table->text: appended, or, when the text is the file itself (in_place), moved
-// down over what was read already.
+// What libcsv (or split_plain) reports, into the table: a field that split_plain found
+// stays where it is in the file, which is table->text then (in_place); one that libcsv
+// found is appended to table->text, one byte after the field before it.
 struct Collector {
   CsvTable* table = nullptr;
   bool in_place = false;
   bool in_header = true;
   std::size_t fields = 0;  // of the current row
   std::size_t line = 0;
-  std::size_t used = 0;  // bytes of table->text that hold fields
   std::string error;
 
   static void on_field(void* data, std::size_t size, void* self) {
@@ -31,13 +33,14 @@ struct Collector {
     const auto* text = static_cast<const char*>(data);
     if (c.in_header) {
       t.header.emplace_back(text, size);
+    } else if (c.in_place) {
+      const auto begin = static_cast<std::size_t>(text - t.text.data());
+      if (t.field_ends.empty()) t.first = begin;
+      t.field_ends.push_back(begin + size);
     } else {
-      if (c.in_place)
-        std::memmove(t.text.data() + c.used, text, size);
-      else
-        t.text.append(text, size);
-      c.used += size;
-      t.field_ends.push_back(c.used);
+      if (!t.field_ends.empty()) t.text.push_back(',');
+      t.text.append(text, size);
+      t.field_ends.push_back(t.text.size());
     }
     ++c.fields;
   }
@@ -95,23 +98,21 @@ std::vector<TimePoint> CsvTable::times(std::size_t col) const {
 
 namespace {
 
-// A file without quotes, spaces, tabs or carriage returns, which is what a run writes, is
-// split at every comma and line feed: that is what RFC 4180 and libcsv make of such a file
-// (blank lines skipped), at a fraction of libcsv's cost per byte, and in place.
+// A file without quotes, spaces, tabs, carriage returns and blank lines, which is what a
+// run writes, is split at every comma and line feed: that is what RFC 4180 and libcsv make
+// of such a file, at a fraction of libcsv's cost per byte, and without a copy.
 bool is_plain(std::string_view content) noexcept {
   for (char special : {'"', ' ', '\t', '\r'})
     if (std::memchr(content.data(), special, content.size()) != nullptr) return false;
   return true;
 }
 
-void split_plain(std::string_view content, Collector& c) {
+// False at a blank line (libcsv skips it; the fields around it are not one byte apart).
+bool split_plain(std::string_view content, Collector& c) {
   const char* p = content.data();
   const char* const end = p + content.size();
   while (p != end) {
-    if (*p == '\n') {  // a blank line: no row
-      ++p;
-      continue;
-    }
+    if (*p == '\n') return false;
     for (;;) {  // the fields of one line
       const char* field = p;
       while (p != end && *p != ',' && *p != '\n') ++p;
@@ -120,6 +121,7 @@ void split_plain(std::string_view content, Collector& c) {
     }
     Collector::on_row('\n', &c);
   }
+  return true;
 }
 
 }  // namespace
@@ -130,20 +132,35 @@ CsvTable read_csv(const std::filesystem::path& file) {
   CsvTable table;
   table.file = file;
   std::string& content = table.text;
-  for (std::size_t size = 0; in; content.resize(size)) {
-    content.resize(size + (std::size_t{1} << 20));
-    in.read(content.data() + size, static_cast<std::streamsize>(content.size() - size));
-    size += static_cast<std::size_t>(in.gcount());
+  std::error_code size_error;
+  const auto size = std::filesystem::file_size(file, size_error);
+  content.resize(size_error ? 0 : static_cast<std::size_t>(size));
+  in.read(content.data(), static_cast<std::streamsize>(content.size()));
+  content.resize(static_cast<std::size_t>(in.gcount()));
+  // Not a regular file (no size), or one that grew: the rest in pieces.
+  while (in && in.peek() != std::char_traits<char>::eof()) {
+    const std::size_t used = content.size();
+    content.resize(used + (std::size_t{1} << 20));
+    in.read(content.data() + used, static_cast<std::streamsize>(content.size() - used));
+    content.resize(used + static_cast<std::size_t>(in.gcount()));
   }
   Collector collector;
   collector.table = &table;
   if (is_plain(content)) {
+    // Room for every field, so that the list is not copied as it grows.
+    table.field_ends.reserve(static_cast<std::size_t>(std::count(content.begin(), content.end(), ',') +
+                                                      std::count(content.begin(), content.end(), '\n')) +
+                             1);
     collector.in_place = true;
-    split_plain(content, collector);
-    table.text.resize(collector.used);
-  } else {
+  }
+  if (!collector.in_place || !split_plain(content, collector)) {
     const std::string file_text = std::move(content);
     table.text.clear();
+    table.header.clear();
+    table.first = 0;
+    table.field_ends.clear();
+    collector = Collector{};
+    collector.table = &table;
     csv_parser parser;
     if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) throw std::bad_alloc();
     bool ok = csv_parse(&parser, file_text.data(), file_text.size(), &Collector::on_field, &Collector::on_row,

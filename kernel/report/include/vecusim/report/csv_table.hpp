@@ -17,17 +17,20 @@ namespace vecusim::report {
 struct CsvTable {
   std::filesystem::path file;
   std::vector<std::string> header;
-  // The data rows' fields, row by row, each of header.size() fields: their bytes one after
-  // the other in `text`, and where each ends. One buffer for the whole file, not a string
-  // per field: a run's signals.csv has a million fields.
+  // The data rows' fields, row by row, each of header.size() fields, in `text`: field 0
+  // begins at `first`, field k ends at field_ends[k], and the next begins one byte later.
+  // `text` is the file itself (its commas and line feeds are those single bytes), or, for a
+  // file that libcsv parsed, the fields one after the other. One buffer for the whole file,
+  // not a string per field: a run's signals.csv has a million fields.
   std::string text;
+  std::size_t first = 0;
   std::vector<std::size_t> field_ends;
 
   std::size_t row_count() const noexcept { return header.empty() ? 0 : field_ends.size() / header.size(); }
   /// Field `column` of data row `row` (row 0 is the line after the header).
   std::string_view field(std::size_t row, std::size_t column) const noexcept {
     const std::size_t k = row * header.size() + column;
-    const std::size_t begin = k == 0 ? 0 : field_ends[k - 1];
+    const std::size_t begin = k == 0 ? first : field_ends[k - 1] + 1;
     return std::string_view(text).substr(begin, field_ends[k] - begin);
   }
 
