@@ -1,7 +1,9 @@
 #include "vecusim/bus/traffic_generator.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -31,9 +33,10 @@ CanFrame PeriodicMessage::frame(std::uint64_t instance) const noexcept {
   if (payload == Payload::pattern) {
     std::memcpy(f.data.data(), pattern.data(), length);
   } else {
-    // The counter cut to the length, then all eight bytes at once (the rest are zeros).
-    const std::uint64_t counter = length >= 8 ? instance : instance & ((std::uint64_t{1} << (8 * length)) - 1);
-    for (std::size_t i = 0; i < 8; ++i) f.data[i] = static_cast<std::uint8_t>(counter >> (8 * i));
+    // The counter cut to the length, then all eight bytes in one store (the rest are zeros).
+    std::uint64_t counter = length >= 8 ? instance : instance & ((std::uint64_t{1} << (8 * length)) - 1);
+    if constexpr (std::endian::native == std::endian::big) counter = __builtin_bswap64(counter);
+    std::memcpy(f.data.data(), &counter, sizeof counter);
   }
   return f;
 }
@@ -106,6 +109,46 @@ void TrafficGenerator::replace_earliest(Release r) {
   heap_[i] = r;
 }
 
+void TrafficGenerator::build_cycle() {
+  cycle_.clear();
+  cycle_messages_.clear();
+  constexpr std::int64_t max_length = 3'600'000'000'000;  // an hour
+  constexpr std::size_t max_releases = 65'536;
+  std::int64_t length = 1;
+  std::int64_t begin = 0;
+  for (const PeriodicMessage& m : config_.messages) {
+    if (m.jitter.count() > 0) return;
+    const std::int64_t period = m.period.count();
+    const std::int64_t factor = period / std::gcd(length, period);
+    if (length > max_length / factor) return;
+    length *= factor;
+    begin = std::max(begin, m.offset.count());
+  }
+  std::size_t releases = 0;
+  for (const PeriodicMessage& m : config_.messages) {
+    releases += static_cast<std::size_t>(length / m.period.count());
+    if (releases > max_releases) return;
+  }
+  // Every release in [begin, begin + length), in the order of the heap: (time, message).
+  std::vector<Release> all;
+  all.reserve(releases);
+  for (std::uint32_t k = 0; k < config_.messages.size(); ++k) {
+    const PeriodicMessage& m = config_.messages[k];
+    const std::int64_t period = m.period.count();
+    const std::int64_t skipped = (begin - m.offset.count() + period - 1) / period;  // releases before begin
+    for (std::int64_t t = m.offset.count() + skipped * period; t < begin + length; t += period) all.push_back({t, k});
+  }
+  std::sort(all.begin(), all.end(), [](const Release& a, const Release& b) { return Later{}(b, a); });
+  for (const Release& r : all) {
+    if (cycle_.empty() || cycle_.back().offset != r.time - begin)
+      cycle_.push_back({r.time - begin, static_cast<std::uint32_t>(cycle_messages_.size()), 0});
+    cycle_messages_.push_back(r.message);
+    ++cycle_.back().count;
+  }
+  cycle_length_ = length;
+  cycle_begin_ = begin;
+}
+
 void TrafficGenerator::start(Kernel& kernel, OwnerId owner, RandomStream* jitter) {
   if (nic_ == nullptr) throw Error(errc::bad_value, fmt::format("traffic node '{}' is not attached", config_.name));
   kernel_ = &kernel;
@@ -119,10 +162,27 @@ void TrafficGenerator::start(Kernel& kernel, OwnerId owner, RandomStream* jitter
     return;
   }
   heap_.clear();
+  build_cycle();
+  slot_ = 0;
+  cycle_start_ = cycle_begin_;
+  if (!cycle_.empty() && cycle_begin_ == 0) {  // the table from the first release on
+    kernel.schedule_at(TimePoint{Duration{cycle_[0].offset}}, Phase::ecu,
+                       Callback::member<&TrafficGenerator::on_cycle_release>(this), owner_);
+    return;
+  }
   for (std::uint32_t k = 0; k < config_.messages.size(); ++k) push(next_release(k, 0));
-  if (!heap_.empty())
-    kernel.schedule_at(TimePoint{Duration{heap_.front().time}}, Phase::ecu,
-                       Callback::member<&TrafficGenerator::on_release>(this), owner_);
+  if (!heap_.empty()) schedule_release(heap_.front().time);
+}
+
+void TrafficGenerator::schedule_release(std::int64_t time) {
+  // Once the releases repeat, the table takes over: its first slot is the heap's next release.
+  if (!cycle_.empty() && time >= cycle_begin_) {
+    kernel_->schedule_at(TimePoint{Duration{cycle_start_ + cycle_[slot_].offset}}, Phase::ecu,
+                         Callback::member<&TrafficGenerator::on_cycle_release>(this), owner_);
+    return;
+  }
+  kernel_->schedule_at(TimePoint{Duration{time}}, Phase::ecu, Callback::member<&TrafficGenerator::on_release>(this),
+                       owner_);
 }
 
 void TrafficGenerator::on_release() {
@@ -134,8 +194,22 @@ void TrafficGenerator::on_release() {
     ++released_;
     replace_earliest(next_release(r.message, j + 1));
   }
-  kernel_->schedule_at(TimePoint{Duration{heap_.front().time}}, Phase::ecu,
-                       Callback::member<&TrafficGenerator::on_release>(this), owner_);
+  schedule_release(heap_.front().time);
+}
+
+void TrafficGenerator::on_cycle_release() {
+  const CycleSlot& s = cycle_[slot_];
+  for (std::uint32_t i = s.first; i < s.first + s.count; ++i) {
+    const std::uint32_t k = cycle_messages_[i];
+    nic_->add(config_.messages[k].frame(instance_[k]++));
+    ++released_;
+  }
+  if (++slot_ == cycle_.size()) {
+    slot_ = 0;
+    cycle_start_ += cycle_length_;
+  }
+  kernel_->schedule_at(TimePoint{Duration{cycle_start_ + cycle_[slot_].offset}}, Phase::ecu,
+                       Callback::member<&TrafficGenerator::on_cycle_release>(this), owner_);
 }
 
 void TrafficGenerator::queue_round() {

@@ -1,6 +1,8 @@
 // Traffic generator: release times, jitter bounds, payloads, configuration checks.
 #include <gtest/gtest.h>
 
+#include <random>
+#include <tuple>
 #include <vector>
 
 #include "bus_test_util.hpp"
@@ -90,6 +92,53 @@ TEST(TrafficGenerator, SameInstantReleasesAreOneEventInMessageOrder) {
   // One release event, one arbitration, three frame ends.
   EXPECT_EQ(k.events_dispatched() - before, 5u);
   EXPECT_EQ(l.received_ids(), (std::vector<std::uint32_t>{0x100, 0x200, 0x300}));
+}
+
+// Jitter-free sets replay one hyperperiod (from the largest offset on); what they queue
+// must be, release by release, what the definition gives: message k's instance j at
+// offset_k + j * period_k, same-instant releases in message order. A FIFO queue on an
+// ideal bus delivers in the order of queueing, so the frames seen are that order.
+TEST(TrafficGenerator, JitterFreeReleasesFollowTheDefinitionOverManyHyperperiods) {
+  std::mt19937 rng(7);
+  const int periods_ms[] = {1, 2, 3, 4, 5, 6, 8, 10, 12, 15, 20};
+  for (int trial = 0; trial < 60; ++trial) {
+    Kernel k;
+    CanBus can{BusConfig{"b", false, {1'000'000, 0}, StuffingMode::exact, BusTiming::ideal}};
+    can.bind(k);
+    TrafficNodeConfig node;
+    node.name = "gen";
+    node.queue.order = QueueOrder::fifo;
+    const int n = 1 + static_cast<int>(rng() % 6);
+    for (int i = 0; i < n; ++i) {
+      PeriodicMessage m;
+      m.id = CanId::standard(0x100 + static_cast<std::uint32_t>(i));
+      m.period = std::chrono::milliseconds(periods_ms[rng() % std::size(periods_ms)]);
+      m.offset = trial % 2 == 0 ? Duration{0} : std::chrono::milliseconds(rng() % 30);
+      m.payload = PeriodicMessage::Payload::counter;
+      node.messages.push_back(m);
+    }
+    TrafficGenerator gen(node, false);
+    gen.attach(can);
+    struct Seen {
+      std::vector<std::tuple<std::int64_t, std::uint32_t, std::uint8_t>> frames;
+      void on(const Transmission& t) {
+        frames.emplace_back(t.queued.time_since_epoch().count(), t.frame.id.value, t.frame.data[0]);
+      }
+    } seen;
+    can.add_observer(FrameHandler::member<&Seen::on>(&seen));
+    gen.start(k, OwnerId{}, nullptr);
+    k.run_until(TimePoint{600ms});
+
+    std::vector<std::tuple<std::int64_t, std::uint32_t, std::uint8_t>> expected;
+    std::vector<std::uint64_t> instance(node.messages.size(), 0);
+    for (std::int64_t t = 0; t <= 600'000'000; t += 1'000'000)
+      for (std::size_t i = 0; i < node.messages.size(); ++i) {
+        const PeriodicMessage& m = node.messages[i];
+        if (t >= m.offset.count() && (t - m.offset.count()) % m.period.count() == 0)
+          expected.emplace_back(t, m.id.value, static_cast<std::uint8_t>(instance[i]++));
+      }
+    ASSERT_EQ(seen.frames, expected) << "trial " << trial;
+  }
 }
 
 TEST(TrafficGenerator, ConfigurationChecks) {

@@ -8,6 +8,11 @@
 //
 // Releases due at the same instant are handled by one kernel event, in message order, so
 // a large periodic set costs one event per distinct release time, not one per message.
+// Without jitter the releases repeat: from the largest offset on, every least common
+// multiple of the periods (the hyperperiod). Such a node works out the releases of one
+// hyperperiod at start, in the order a heap of next releases gives them, and replays that
+// table from then on (a heap until then); a release then costs no heap operation. Nodes
+// whose hyperperiod is over an hour or holds more than 65 536 releases keep the heap.
 //
 // Rounds mode (round_frames > 0; the W1 benchmark's traffic): no periods. At t = 0 the node
 // queues instance 0 of each of its messages; then it counts the frames it sees end on the
@@ -17,6 +22,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -90,6 +96,16 @@ class TrafficGenerator {
   Release next_release(std::uint32_t message, std::uint64_t instance);
   void push(Release r);
   void replace_earliest(Release r);  // the heap's top by its successor
+  void build_cycle();
+  void on_cycle_release();
+  void schedule_release(std::int64_t time);
+
+  // One instant of the hyperperiod: its time from the cycle's start and its messages, a
+  // range of cycle_messages_ in release order.
+  struct CycleSlot {
+    std::int64_t offset;
+    std::uint32_t first, count;
+  };
 
   TrafficNodeConfig config_;
   NetworkInterface* nic_ = nullptr;
@@ -98,6 +114,13 @@ class TrafficGenerator {
   RandomStream* jitter_ = nullptr;
   std::vector<std::uint64_t> instance_;  // per message: the next instance number
   std::vector<Release> heap_;            // min-heap on (time, message)
+  // The replayed hyperperiod (empty: heap only). Cycles start at cycle_begin_ + n * length.
+  std::vector<CycleSlot> cycle_;
+  std::vector<std::uint32_t> cycle_messages_;
+  std::int64_t cycle_length_ = 0;
+  std::int64_t cycle_begin_ = 0;  // the largest offset: where the releases start to repeat
+  std::int64_t cycle_start_ = 0;  // of the current cycle
+  std::size_t slot_ = 0;          // the next slot to release
   std::uint64_t released_ = 0;
   std::uint32_t seen_ = 0;  // rounds mode: frames seen in this round
 };
