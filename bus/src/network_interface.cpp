@@ -54,6 +54,22 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
                      [&](const AcceptanceFilter& f) { return f.matches(id); });
 }
 
+// Inlined into each entry point: it is the whole of their common path.
+[[gnu::always_inline]] inline TransmitQueue::Push NetworkInterface::enqueue(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
+  CanId dropped;
+  const auto result = queue_.push(frame, bus_->kernel().now(), user, &dropped, removed_user);
+  if (result != TransmitQueue::Push::queued) [[unlikely]] {
+    if (result == TransmitQueue::Push::dropped_newest || result == TransmitQueue::Push::dropped_oldest)
+      bus_->count_drop(dropped);
+    if (result == TransmitQueue::Push::replaced) ++bus_->info(frame.id).stats.overwritten;
+    if (result == TransmitQueue::Push::dropped_newest) return result;
+  }
+  bus_->queue_changed(*this);
+  return result;
+}
+
+TransmitQueue::Push NetworkInterface::enqueue_valid(const CanFrame& frame) { return enqueue(frame); }
+
 TransmitQueue::Push NetworkInterface::add(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
   if (options_.layer != Layer::protocol) throw_wrong_layer(*bus_, name_, options_.layer, "add()");
   if (!is_valid(frame, bus_->config_.fd))
@@ -81,19 +97,6 @@ TransmitQueue::Push NetworkInterface::transmit_pdu(std::span<const std::uint8_t>
   if (!is_valid(f, bus_->config_.fd))
     if (auto why = validate(f, bus_->config_.fd)) throw_invalid(*bus_, name_, f, *why);
   return enqueue(f);
-}
-
-TransmitQueue::Push NetworkInterface::enqueue(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
-  CanId dropped;
-  const auto result = queue_.push(frame, bus_->kernel().now(), user, &dropped, removed_user);
-  if (result != TransmitQueue::Push::queued) [[unlikely]] {
-    if (result == TransmitQueue::Push::dropped_newest || result == TransmitQueue::Push::dropped_oldest)
-      bus_->count_drop(dropped);
-    if (result == TransmitQueue::Push::replaced) ++bus_->info(frame.id).stats.overwritten;
-    if (result == TransmitQueue::Push::dropped_newest) return result;
-  }
-  bus_->queue_changed(*this);
-  return result;
 }
 
 std::uint64_t NetworkInterface::frames_received() const noexcept { return bus_->receptions(index_); }

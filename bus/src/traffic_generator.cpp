@@ -67,6 +67,10 @@ TrafficGenerator::TrafficGenerator(TrafficNodeConfig config, bool bus_allows_fd)
 }
 
 void TrafficGenerator::attach(CanBus& bus) {
+  // The frames go into the queue without the per-frame checks of add(): this bus must take
+  // them (the constructor checked them against the kind of bus it was told).
+  if (auto why = validate(config_, bus.config().fd))
+    throw Error(errc::bad_value, fmt::format("traffic node '{}' on bus '{}': {}", config_.name, bus.name(), *why));
   DeviceOptions o;
   o.layer = Layer::protocol;
   o.queue = config_.queue;
@@ -190,7 +194,7 @@ void TrafficGenerator::on_release() {
   while (!heap_.empty() && heap_.front().time == now) {
     const Release r = heap_.front();
     const std::uint64_t j = instance_[r.message]++;
-    nic_->add(config_.messages[r.message].frame(j));
+    nic_->enqueue_valid(config_.messages[r.message].frame(j));
     ++released_;
     replace_earliest(next_release(r.message, j + 1));
   }
@@ -201,7 +205,7 @@ void TrafficGenerator::on_cycle_release() {
   const CycleSlot& s = cycle_[slot_];
   for (std::uint32_t i = s.first; i < s.first + s.count; ++i) {
     const std::uint32_t k = cycle_messages_[i];
-    nic_->add(config_.messages[k].frame(instance_[k]++));
+    nic_->enqueue_valid(config_.messages[k].frame(instance_[k]++));
     ++released_;
   }
   if (++slot_ == cycle_.size()) {
@@ -214,7 +218,7 @@ void TrafficGenerator::on_cycle_release() {
 
 void TrafficGenerator::queue_round() {
   for (std::uint32_t k = 0; k < config_.messages.size(); ++k) {
-    nic_->add(config_.messages[k].frame(instance_[k]++));
+    nic_->enqueue_valid(config_.messages[k].frame(instance_[k]++));
     ++released_;
   }
 }

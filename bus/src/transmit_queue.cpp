@@ -16,22 +16,6 @@ TransmitQueue::TransmitQueue(QueueConfig config) : config_(config) {
   for (std::uint32_t i = config_.capacity; i-- > 0;) free_.push_back(i);
 }
 
-bool TransmitQueue::before(std::uint32_t a, std::uint32_t b) const noexcept {
-  if (config_.order != QueueOrder::fifo && slots_[a].key != slots_[b].key) return slots_[a].key < slots_[b].key;
-  return slots_[a].ticket < slots_[b].ticket;
-}
-
-void TransmitQueue::insert(std::uint32_t slot) noexcept {
-  // From the back: a new frame usually goes behind every waiting one (one comparison).
-  std::uint32_t i = size_;
-  while (i > 0 && before(slot, at(i - 1))) {
-    at(i) = at(i - 1);
-    --i;
-  }
-  at(i) = slot;
-  ++size_;
-}
-
 void TransmitQueue::release(std::uint32_t slot) noexcept {
   slots_[slot].ticket = 0;
   slots_[slot].candidate = false;
@@ -48,8 +32,9 @@ TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued,
   return push(frame, queued, 0, dropped, nullptr);
 }
 
-TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped,
-                                        std::uint64_t* removed_user) {
+// What push() does not do inline: overwrite mode's search, and a full queue.
+TransmitQueue::Push TransmitQueue::push_rare(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped,
+                                             std::uint64_t* removed_user) {
   if (removed_user != nullptr) *removed_user = 0;
   const ArbitrationKey key = arbitration_key(frame);
   if (config_.order == QueueOrder::overwrite) {
@@ -94,18 +79,7 @@ TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued,
       }
     }
   }
-  const std::uint32_t slot = free_.back();
-  free_.pop_back();
-  QueuedFrame& q = slots_[slot];  // field by field: no temporary of the whole slot
-  q.frame = frame;
-  q.queued = queued;
-  q.key = key;
-  q.ticket = next_seq_++;
-  q.attempts = 0;
-  q.joined = 0;
-  q.candidate = false;
-  q.user = user;
-  insert(slot);
+  store(frame, queued, key, user);
   return result;
 }
 

@@ -33,7 +33,7 @@ inline void EventQueue::release(std::uint32_t slot) noexcept {
   free_head_ = slot;
 }
 
-void EventQueue::recentre_small() noexcept {
+[[gnu::noinline]] void EventQueue::recentre_small() noexcept {
   const std::uint32_t n = small_tail_ - small_head_;
   const std::uint32_t head = static_cast<std::uint32_t>(small_.size() - n) / 2;
   if (head < small_head_) {
@@ -65,7 +65,7 @@ void EventQueue::recentre_small() noexcept {
 // Out of line, so that the stores at an end above stay a short path without saved registers.
 // The entry lies strictly between the first and the last; the entries on its side of the
 // middle move by one (a few at most for the usual inserts near an end).
-void EventQueue::insert_small(std::uint64_t time, std::uint64_t order, std::uint32_t slot) noexcept {
+[[gnu::noinline]] void EventQueue::insert_small(std::uint64_t time, std::uint64_t order, std::uint32_t slot) noexcept {
   const Ranked r{time, order, slot};
   const std::uint32_t middle = (small_head_ + small_tail_) / 2;
   if ((LaterKey{}(r, small_[middle]) && small_tail_ < small_.size()) || small_head_ == 0) {
@@ -191,13 +191,13 @@ EventId EventQueue::push_fields(std::uint64_t time, std::uint64_t phase_and_owne
 }
 
 // The rarer paths of push(), out of line so that the common one saves no registers.
-std::uint32_t EventQueue::new_slot() {
+[[gnu::noinline]] std::uint32_t EventQueue::new_slot() {
   slots_.emplace_back();
   links_.emplace_back();
   return static_cast<std::uint32_t>(slots_.size() - 1);
 }
 
-void EventQueue::put_large(std::uint32_t slot) {
+[[gnu::noinline]] void EventQueue::put_large(std::uint32_t slot) {
   if (small_form_) to_radix_heap();
   put(slot);
 }

@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <string_view>
 #include <vector>
 
 #include "bus_test_util.hpp"
 #include "vecusim/bus/can_bus.hpp"
 #include "vecusim/error.hpp"
+#include "vecusim/trace_hash.hpp"
 
 namespace vecusim::bus {
 namespace {
@@ -464,6 +466,78 @@ TEST(Layers, FunctionalLayerSendsPdusAndReceivesPayloads) {
   EXPECT_EQ(rx.got[0].second, (std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 0, 0}));
   EXPECT_THROW(tx.add(frame8(1)), Error);
   EXPECT_THROW(tx.transmit_pdu(std::vector<std::uint8_t>(65, 0), CanId::standard(1)), Error);
+}
+
+// Each frame goes into the trace hash as the record trace_hash.hpp describes, built here
+// from that description: FNV-1a of the bus's and the sender's names, the queued,
+// arbitration-start and end times, the identifier with bit 31 for extended, the flags
+// (remote, FD, BRS, ESI in bits 0..3), the DLC, and the payload's bytes on the wire.
+TEST(CanBus, EveryFrameGoesIntoTheTraceHashAsItsDocumentedRecord) {
+  auto fnv1a = [](std::string_view s) {
+    std::uint64_t h = 0xCBF29CE484222325ull;
+    for (char c : s) h = (h ^ static_cast<std::uint8_t>(c)) * 0x100000001B3ull;
+    return h;
+  };
+  Kernel k;
+  BusConfig cfg;
+  cfg.name = "body";
+  cfg.fd = true;
+  cfg.rates = {500'000, 2'000'000};
+  CanBus can{cfg};
+  can.bind(k);
+  DeviceOptions fd_device;
+  fd_device.fd = true;
+  auto& tx = can.attach("gateway", fd_device);
+  can.attach("rx", DeviceOptions{});
+  std::vector<Transmission> seen;
+  struct Seen {
+    std::vector<Transmission>* out;
+    void on_frame(const Transmission& t) { out->push_back(t); }
+  } observer{&seen};
+  can.add_observer(FrameHandler::member<&Seen::on_frame>(&observer));
+
+  std::vector<CanFrame> frames;
+  const std::uint8_t three[3] = {0xAA, 0xBB, 0xCC};
+  frames.push_back(CanFrame::make(CanId::standard(0x123), three));
+  CanFrame remote;
+  remote.id = CanId::extended_id(0x1ABCDE);
+  remote.remote = true;
+  remote.dlc = 4;
+  frames.push_back(remote);
+  std::vector<std::uint8_t> twelve(12), sixty_four(64), two{0x5A, 0xA5};
+  for (std::size_t i = 0; i < sixty_four.size(); ++i) sixty_four[i] = static_cast<std::uint8_t>(3 * i + 1);
+  std::copy(sixty_four.begin(), sixty_four.begin() + 12, twelve.begin());
+  frames.push_back(CanFrame::make(CanId::standard(0x200), twelve, true, true));
+  CanFrame esi = CanFrame::make(CanId::extended_id(0x300), sixty_four, true, false);
+  esi.esi = true;
+  frames.push_back(esi);
+  CanFrame all = CanFrame::make(CanId::standard(0x400), two, true, true);
+  all.esi = true;
+  frames.push_back(all);
+  for (const CanFrame& f : frames) tx.add(f);
+  k.run_until(TimePoint{1s});
+  ASSERT_EQ(seen.size(), frames.size());
+
+  TraceHash expected;
+  for (const Transmission& t : seen) {
+    const CanFrame& f = t.frame;
+    std::vector<std::byte> record;
+    auto put = [&](std::uint64_t value, std::size_t bytes) {
+      for (std::size_t i = 0; i < bytes; ++i) record.push_back(static_cast<std::byte>((value >> (8 * i)) & 0xFF));
+    };
+    put(fnv1a("body"), 8);
+    put(fnv1a("gateway"), 8);
+    put(static_cast<std::uint64_t>(t.queued.time_since_epoch().count()), 8);
+    put(static_cast<std::uint64_t>(t.arbitration_start.time_since_epoch().count()), 8);
+    put(static_cast<std::uint64_t>(t.end.time_since_epoch().count()), 8);
+    put(f.id.value | (f.id.extended ? 0x8000'0000u : 0u), 4);
+    put((f.remote ? 1u : 0u) | (f.fd ? 2u : 0u) | (f.brs ? 4u : 0u) | (f.esi ? 8u : 0u), 1);
+    put(f.dlc, 1);
+    for (std::uint8_t b : f.payload()) put(b, 1);
+    expected.add(TraceHash::Tag::can_frame, record);
+  }
+  EXPECT_EQ(k.trace().hex(), expected.hex());
+  EXPECT_EQ(k.trace().items(), frames.size());
 }
 
 TEST(CanBus, SameRunTwiceGivesTheSameTraceHash) {

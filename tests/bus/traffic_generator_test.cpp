@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -168,6 +169,41 @@ TEST(TrafficGenerator, ConfigurationChecks) {
   can.bind(k);
   g.attach(can);
   EXPECT_THROW(g.start(k, OwnerId{}, nullptr), Error);  // jitter needs a random stream
+}
+
+// The generator queues its frames without add()'s per-frame checks, so the bus it attaches
+// to checks them once: an FD message made for an FD bus cannot reach a classical one.
+TEST(TrafficGenerator, AttachingChecksTheMessagesAgainstThatBus) {
+  TrafficNodeConfig node;
+  node.name = "gen";
+  PeriodicMessage m;
+  m.id = CanId::standard(0x100);
+  m.period = 10ms;
+  m.fd = true;
+  m.dlc = 9;
+  node.messages = {m};
+  TrafficGenerator g(node, true);
+  Kernel k;
+  BusConfig body;
+  body.name = "body";
+  CanBus classical{body};
+  classical.bind(k);
+  try {
+    g.attach(classical);
+    FAIL() << "attached FD traffic to a classical bus";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "traffic node 'gen' on bus 'body': message 0: CAN FD frame on a bus that is not CAN FD");
+  }
+  EXPECT_EQ(classical.find_device("gen"), nullptr);
+  BusConfig fd;
+  fd.name = "chassis";
+  fd.fd = true;
+  CanBus fd_bus{fd};
+  fd_bus.bind(k);
+  g.attach(fd_bus);
+  g.start(k, OwnerId{}, nullptr);
+  k.run_until(TimePoint{25ms});
+  EXPECT_EQ(fd_bus.frames(), 3u);
 }
 
 }  // namespace

@@ -76,6 +76,7 @@ struct IdStatistics {
 };
 
 class CanBus;
+class TrafficGenerator;
 
 /// One device's access to the bus: its transmit queue and MAC. Owned by the bus; the
 /// reference stays valid as long as the bus.
@@ -111,9 +112,14 @@ class NetworkInterface {
 
  private:
   friend class CanBus;
+  // Checks its frames against the bus once, when it attaches, and queues them with
+  // enqueue_valid(): their contents change per instance, their validity does not.
+  friend class TrafficGenerator;
   NetworkInterface(CanBus& bus, std::string name, NodeIndex index, DeviceOptions options);
   bool accepts(CanId id) const noexcept;
   TransmitQueue::Push enqueue(const CanFrame& frame, std::uint64_t user = 0, std::uint64_t* removed_user = nullptr);
+  /// add() without its checks, for a protocol-layer device's frame known to be valid here.
+  TransmitQueue::Push enqueue_valid(const CanFrame& frame);
 
   CanBus* bus_;
   std::string name_;

@@ -70,7 +70,15 @@ class TransmitQueue {
   Push push(const CanFrame& frame, TimePoint queued, CanId* dropped = nullptr);
   /// The same, for a frame with the sender's tag `user`; `removed_user` receives the tag of
   /// the frame the queue let go of unsent (dropped or replaced), 0 when there is none.
-  Push push(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user);
+  Push push(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user) {
+    // Inline, the common case: no waiting frame to overwrite, and room.
+    if (config_.order != QueueOrder::overwrite && !full()) [[likely]] {
+      if (removed_user != nullptr) *removed_user = 0;
+      store(frame, queued, arbitration_key(frame), user);
+      return Push::queued;
+    }
+    return push_rare(frame, queued, user, dropped, removed_user);
+  }
 
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
@@ -88,7 +96,10 @@ class TransmitQueue {
   std::uint64_t overwritten() const noexcept { return overwritten_; }
 
  private:
-  bool before(std::uint32_t a, std::uint32_t b) const noexcept;  // a is sent before b
+  bool before(std::uint32_t a, std::uint32_t b) const noexcept {  // a is sent before b
+    if (config_.order != QueueOrder::fifo && slots_[a].key != slots_[b].key) return slots_[a].key < slots_[b].key;
+    return slots_[a].ticket < slots_[b].ticket;
+  }
   // The slot at position i of the order (0 = front).
   std::uint32_t& at(std::uint32_t i) noexcept {
     const std::uint32_t k = head_ + i;
@@ -98,7 +109,32 @@ class TransmitQueue {
     const std::uint32_t k = head_ + i;
     return ring_[k >= config_.capacity ? k - config_.capacity : k];
   }
-  void insert(std::uint32_t slot) noexcept;
+  Push push_rare(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user);
+  // Takes a free slot for the frame and puts it in its place in the order.
+  void store(const CanFrame& frame, TimePoint queued, ArbitrationKey key, std::uint64_t user) noexcept {
+    const std::uint32_t slot = free_.back();
+    free_.pop_back();
+    QueuedFrame& q = slots_[slot];  // field by field: no temporary of the whole slot
+    q.frame = frame;
+    q.queued = queued;
+    q.key = key;
+    q.ticket = next_seq_++;
+    q.attempts = 0;
+    q.joined = 0;
+    q.candidate = false;
+    q.user = user;
+    insert(slot);
+  }
+  void insert(std::uint32_t slot) noexcept {
+    // From the back: a new frame usually goes behind every waiting one (one comparison).
+    std::uint32_t i = size_;
+    while (i > 0 && before(slot, at(i - 1))) {
+      at(i) = at(i - 1);
+      --i;
+    }
+    at(i) = slot;
+    ++size_;
+  }
   void erase_at(std::uint32_t position) noexcept;
   void release(std::uint32_t slot) noexcept;
 
