@@ -23,30 +23,49 @@ constexpr std::array<char, 200> digit_pairs = [] {
   return pairs;
 }();
 
+// Eight decimal digits of v < 10^8 at `out`, with leading zeros: 32-bit arithmetic, two
+// digits per table entry.
+void write_eight(char* out, std::uint32_t v) noexcept {
+  const std::uint32_t high = v / 10'000;
+  const std::uint32_t low = v % 10'000;
+  std::memcpy(out, &digit_pairs[2 * (high / 100)], 2);
+  std::memcpy(out + 2, &digit_pairs[2 * (high % 100)], 2);
+  std::memcpy(out + 4, &digit_pairs[2 * (low / 100)], 2);
+  std::memcpy(out + 6, &digit_pairs[2 * (low % 100)], 2);
+}
+
 // The last `count` decimal digits of `v` at `out`, with leading zeros; returns the end.
 char* write_digits(char* out, std::uint64_t v, int count) noexcept {
   char* const end = out + count;
   char* p = end;
+  for (; count >= 8; count -= 8) {  // the 64-bit division only for numbers of over 8 digits
+    p -= 8;
+    write_eight(p, static_cast<std::uint32_t>(v % 100'000'000));
+    v /= 100'000'000;
+  }
+  auto w = static_cast<std::uint32_t>(v);
   for (; count >= 2; count -= 2) {
     p -= 2;
-    std::memcpy(p, &digit_pairs[2 * (v % 100)], 2);
-    v /= 100;
+    std::memcpy(p, &digit_pairs[2 * (w % 100)], 2);
+    w /= 100;
   }
-  if (count == 1) *--p = static_cast<char>('0' + v % 10);
+  if (count == 1) *--p = static_cast<char>('0' + w % 10);
   return end;
 }
 
+// 10^k for k = 0..19.
+constexpr auto powers_of_ten = [] {
+  std::array<std::uint64_t, 20> p{};
+  p[0] = 1;
+  for (std::size_t k = 1; k < p.size(); ++k) p[k] = p[k - 1] * 10;
+  return p;
+}();
+
 int digit_count(std::uint64_t v) noexcept {
-  // powers[k] = 10^k, except powers[0]: 0 has one digit, like every v below 8.
-  static constexpr auto powers = [] {
-    std::array<std::uint64_t, 20> p{};
-    p[1] = 10;
-    for (std::size_t k = 2; k < p.size(); ++k) p[k] = p[k - 1] * 10;
-    return p;
-  }();
-  // log10(2) ~ 1233 / 4096: the count from the bit width, one too high at most.
+  // log10(2) ~ 1233 / 4096: the count from the bit width, one too high at most. (0 has one
+  // digit: for v < 8 the guess is 0 and 10^0 = 1 leaves it at 1 for v >= 1; v | 1 does for 0.)
   const int guess = (static_cast<int>(std::bit_width(v | 1)) * 1233) >> 12;
-  return guess + 1 - (v < powers[static_cast<std::size_t>(guess)] ? 1 : 0);
+  return guess + 1 - ((v | 1) < powers_of_ten[static_cast<std::size_t>(guess)] ? 1 : 0);
 }
 
 // The decimal digits of `v` at `out`; returns the end.
@@ -60,25 +79,35 @@ char* write_number(char* out, double value) noexcept {
   // "inf", "-inf", "nan": rare, fmt's own path.
   if (!std::isfinite(value)) return fmt::format_to(out, FMT_COMPILE("{}"), value);
   // The longest texts: a sign, "0.000" and 17 digits (23), or a sign, 17 digits with a
-  // point and "e-308" (24); the longest integer in fixed notation has 16 digits.
+  // point and "e-308" (24); the longest integer in fixed notation has 16 digits. Every
+  // store below stays within those 24 characters.
   char* p = out;
   if (std::signbit(value)) {
     *p++ = '-';
     value = -value;
   }
+  // A whole number below 10^16 is its integer's digits in fmt's "{}" (no point, no
+  // exponent): without the shortest-digits search. Signals are often whole (0, a gear, a
+  // lane, a state).
+  if (value < 1e16) {
+    const auto whole = static_cast<std::uint64_t>(value);
+    if (static_cast<double>(whole) == value) return write_digits(p, whole);
+  }
   // value = significand * 10^exponent, the significand without trailing zeros.
   const auto decimal = fmt::detail::dragonbox::to_decimal(value);
-  char digits[20];
-  const int size = static_cast<int>(write_digits(digits, decimal.significand) - digits);
+  const int size = digit_count(decimal.significand);
   const int exponent = decimal.exponent;
   const int leading = exponent + size - 1;  // the power of ten of the first digit
   if (leading < -4 || leading >= 16) {
-    // d[.ddd]e±XX, at least two exponent digits (1e-05, 1.5e+16, 5e-324).
-    *p++ = digits[0];
+    // d[.ddd]e±XX, at least two exponent digits (1e-05, 1.5e+16, 5e-324): the digits one
+    // place on, then the first moved in front of the point.
+    write_digits(p + 1, decimal.significand, size);
+    p[0] = p[1];
     if (size > 1) {
-      *p++ = '.';
-      std::memcpy(p, digits + 1, static_cast<std::size_t>(size - 1));
-      p += size - 1;
+      p[1] = '.';
+      p += size + 1;
+    } else {
+      p += 1;
     }
     *p++ = 'e';
     *p++ = leading < 0 ? '-' : '+';
@@ -87,27 +116,24 @@ char* write_number(char* out, double value) noexcept {
     *p++ = static_cast<char>('0' + magnitude / 10 % 10);
     *p++ = static_cast<char>('0' + magnitude % 10);
   } else if (exponent >= 0) {
-    // An integer: the digits and the zeros the exponent stands for, no point (100000).
-    std::memcpy(p, digits, static_cast<std::size_t>(size));
-    p += size;
+    // An integer with trailing zeros (not reached from above, which takes every whole
+    // number in this range; kept for the layout's completeness).
+    p = write_digits(p, decimal.significand, size);
     std::memset(p, '0', static_cast<std::size_t>(exponent));
     p += exponent;
   } else if (leading >= 0) {
-    // A point among the digits (12.34).
+    // A point among the digits (12.34): the digits one place on, then the whole part
+    // moved back in front of the point.
     const int whole = leading + 1;
-    std::memcpy(p, digits, static_cast<std::size_t>(whole));
-    p += whole;
-    *p++ = '.';
-    std::memcpy(p, digits + whole, static_cast<std::size_t>(size - whole));
-    p += size - whole;
+    write_digits(p + 1, decimal.significand, size);
+    std::memmove(p, p + 1, static_cast<std::size_t>(whole));
+    p[whole] = '.';
+    p += size + 1;
   } else {
-    // Below 1: "0.", zeros, the digits (0.001234).
-    *p++ = '0';
-    *p++ = '.';
-    std::memset(p, '0', static_cast<std::size_t>(-leading - 1));
-    p += -leading - 1;
-    std::memcpy(p, digits, static_cast<std::size_t>(size));
-    p += size;
+    // Below 1: "0.", zeros, the digits (0.001234); at most three zeros after the point.
+    std::memcpy(p, "0.000", 5);
+    p += 1 - leading;
+    p = write_digits(p, decimal.significand, size);
   }
   return p;
 }

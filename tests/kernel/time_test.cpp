@@ -2,7 +2,10 @@
 
 #include <bit>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -150,7 +153,52 @@ TEST(CsvText, DoublesHaveFmtsTextInEveryRange) {
   std::uniform_real_distribution<double> decade(-8.0, 20.0);
   for (int i = 0; i < 100'000; ++i) values.push_back(std::pow(10.0, decade(rng)));
   for (int i = 0; i < 10'000; ++i) values.push_back(static_cast<double>(rng() >> (rng() % 64)));
+  // Whole numbers, which take a shorter path, on both sides of where it ends (10^16) and of
+  // 2^53 (above it doubles are even integers), and every bit pattern at random.
+  for (int i = -1000; i <= 1000; ++i) values.push_back(i);
+  values.push_back(-0.0);
+  for (double v : {1e16, 9007199254740992.0}) {
+    double below = v, above = v;
+    for (int i = 0; i < 50; ++i) {
+      below = std::nextafter(below, 0.0);
+      above = std::nextafter(above, 1e300);
+      for (double w : {below, above, -below, -above}) values.push_back(w);
+    }
+  }
+  for (int i = 0; i < 20'000; ++i) {
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    values.push_back(v);
+  }
   for (double v : values) EXPECT_EQ(text_of(v), fmt::format("{}", v)) << fmt::format("{:a}", v);
+}
+
+// The writer's texts stay within max_number_text characters: what follows them in a row's
+// reserved room is never touched.
+TEST(CsvText, NumbersStayWithinTheirRoom) {
+  std::mt19937_64 rng(5);
+  std::vector<double> values = {-2.2250738585072014e-308, -0.00012345678901234567, -1.2345678901234567e+300,
+                                -123456789012345.67, -9999999999999998.0, -5e-324};
+  for (int i = 0; i < 20'000; ++i) {
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    values.push_back(v);
+  }
+  for (double v : values) {
+    char room[max_number_text + 8];
+    std::memset(room, '#', sizeof room);
+    const char* end = write_number(room, v);
+    ASSERT_LE(end - room, static_cast<std::ptrdiff_t>(max_number_text));
+    for (std::size_t i = max_number_text; i < sizeof room; ++i) ASSERT_EQ(room[i], '#') << fmt::format("{:a}", v);
+  }
+  for (std::int64_t ns : {std::numeric_limits<std::int64_t>::min(), std::int64_t{-1}, std::int64_t{123'456'789'123}}) {
+    char room[max_number_text + 8];
+    std::memset(room, '#', sizeof room);
+    write_seconds(room, Duration{ns});
+    for (std::size_t i = max_number_text; i < sizeof room; ++i) ASSERT_EQ(room[i], '#');
+  }
 }
 
 TEST(TimeFormat, SecondsHaveEveryDecimalThatIsNotATrailingZero) {
