@@ -33,7 +33,11 @@ W2Result run_w2(TimePoint stop) {
     nodes.push_back(std::make_unique<TrafficGenerator>(node, false));
     nodes.back()->attach(bus);
   }
-  for (auto& n : nodes) n->start(kernel, OwnerId{}, nullptr);
+  // As a scenario's bus starts its traffic nodes: together, sharing their release events.
+  std::vector<TrafficSchedule::Node> list;
+  for (auto& n : nodes) list.push_back({n.get(), OwnerId{}, nullptr});
+  TrafficSchedule schedule;
+  schedule.start(kernel, OwnerId{}, list);
   kernel.run_until(TimePoint{std::chrono::seconds(1)});  // warm-up: identifier tables, queues
   const std::uint64_t before = allocations_so_far();
   kernel.run_until(stop - Duration{1});  // [0, stop)

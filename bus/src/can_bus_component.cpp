@@ -58,12 +58,15 @@ void CanBusComponent::initialize(ComponentContext& ctx) {
     log_ = std::make_unique<FrameLog>(*file_, bus_);
     bus_.add_observer(FrameHandler::member<&FrameLog::on_frame>(log_.get()));
   }
+  // The bus's traffic nodes start together: those that repeat share their release events.
+  std::vector<TrafficSchedule::Node> nodes;
   for (auto& g : generators_) {
     RandomStream* jitter = nullptr;
     for (const PeriodicMessage& m : g->config().messages)
       if (m.jitter.count() > 0) jitter = &ctx.random(g->config().name + "/jitter");
-    g->start(ctx.kernel(), ctx.kernel().add_owner(name() + "." + g->config().name), jitter);
+    nodes.push_back({g.get(), ctx.kernel().add_owner(name() + "." + g->config().name), jitter});
   }
+  if (!nodes.empty()) traffic_.start(ctx.kernel(), ctx.kernel().add_owner(name() + " traffic"), nodes);
 }
 
 void CanBusComponent::finish(ComponentContext& ctx) noexcept {

@@ -154,37 +154,53 @@ void TrafficGenerator::build_cycle() {
 }
 
 void TrafficGenerator::start(Kernel& kernel, OwnerId owner, RandomStream* jitter) {
+  prepare(kernel, owner, jitter);
+  schedule_first();
+}
+
+void TrafficGenerator::prepare(Kernel& kernel, OwnerId owner, RandomStream* jitter) {
   if (nic_ == nullptr) throw Error(errc::bad_value, fmt::format("traffic node '{}' is not attached", config_.name));
   kernel_ = &kernel;
   owner_ = owner;
   jitter_ = jitter;
+  handover_ = INT64_MAX;
   for (const PeriodicMessage& m : config_.messages)
     if (m.jitter.count() > 0 && jitter_ == nullptr)
       throw Error(errc::bad_value, fmt::format("traffic node '{}': jitter needs a random stream", config_.name));
-  if (config_.round_frames > 0) {
-    kernel.schedule_at(TimePoint{}, Phase::ecu, Callback::member<&TrafficGenerator::on_first_round>(this), owner_);
-    return;
-  }
+  if (config_.round_frames > 0) return;
   heap_.clear();
   build_cycle();
   slot_ = 0;
   cycle_start_ = cycle_begin_;
+}
+
+void TrafficGenerator::schedule_first() {
+  if (config_.round_frames > 0) {
+    kernel_->schedule_at(TimePoint{}, Phase::ecu, Callback::member<&TrafficGenerator::on_first_round>(this), owner_);
+    return;
+  }
   if (!cycle_.empty() && cycle_begin_ == 0) {  // the table from the first release on
-    kernel.schedule_at(TimePoint{Duration{cycle_[0].offset}}, Phase::ecu,
-                       Callback::member<&TrafficGenerator::on_cycle_release>(this), owner_);
+    schedule_cycle_release();
     return;
   }
   for (std::uint32_t k = 0; k < config_.messages.size(); ++k) push(next_release(k, 0));
   if (!heap_.empty()) schedule_release(heap_.front().time);
 }
 
+void TrafficGenerator::schedule_cycle_release() {
+  const std::int64_t time = cycle_start_ + cycle_[slot_].offset;
+  if (time >= handover_) return;
+  kernel_->schedule_at(TimePoint{Duration{time}}, Phase::ecu, Callback::member<&TrafficGenerator::on_cycle_release>(this),
+                       owner_);
+}
+
 void TrafficGenerator::schedule_release(std::int64_t time) {
   // Once the releases repeat, the table takes over: its first slot is the heap's next release.
   if (!cycle_.empty() && time >= cycle_begin_) {
-    kernel_->schedule_at(TimePoint{Duration{cycle_start_ + cycle_[slot_].offset}}, Phase::ecu,
-                         Callback::member<&TrafficGenerator::on_cycle_release>(this), owner_);
+    schedule_cycle_release();
     return;
   }
+  if (time >= handover_) return;
   kernel_->schedule_at(TimePoint{Duration{time}}, Phase::ecu, Callback::member<&TrafficGenerator::on_release>(this),
                        owner_);
 }
@@ -193,10 +209,8 @@ void TrafficGenerator::on_release() {
   const std::int64_t now = kernel_->now().time_since_epoch().count();
   while (!heap_.empty() && heap_.front().time == now) {
     const Release r = heap_.front();
-    const std::uint64_t j = instance_[r.message]++;
-    nic_->enqueue_valid(config_.messages[r.message].frame(j));
-    ++released_;
-    replace_earliest(next_release(r.message, j + 1));
+    release(r.message);
+    replace_earliest(next_release(r.message, instance_[r.message]));
   }
   schedule_release(heap_.front().time);
 }
@@ -204,23 +218,17 @@ void TrafficGenerator::on_release() {
 void TrafficGenerator::on_cycle_release() {
   const CycleSlot& s = cycle_[slot_];
   for (std::uint32_t i = s.first; i < s.first + s.count; ++i) {
-    const std::uint32_t k = cycle_messages_[i];
-    nic_->enqueue_valid(config_.messages[k].frame(instance_[k]++));
-    ++released_;
+    release(cycle_messages_[i]);
   }
   if (++slot_ == cycle_.size()) {
     slot_ = 0;
     cycle_start_ += cycle_length_;
   }
-  kernel_->schedule_at(TimePoint{Duration{cycle_start_ + cycle_[slot_].offset}}, Phase::ecu,
-                       Callback::member<&TrafficGenerator::on_cycle_release>(this), owner_);
+  schedule_cycle_release();
 }
 
 void TrafficGenerator::queue_round() {
-  for (std::uint32_t k = 0; k < config_.messages.size(); ++k) {
-    nic_->enqueue_valid(config_.messages[k].frame(instance_[k]++));
-    ++released_;
-  }
+  for (std::uint32_t k = 0; k < config_.messages.size(); ++k) release(k);
 }
 
 void TrafficGenerator::on_first_round() { queue_round(); }
@@ -229,6 +237,95 @@ void TrafficGenerator::on_frame_seen(const Transmission&) {
   if (++seen_ < config_.round_frames) return;
   seen_ = 0;
   queue_round();
+}
+
+// ---- TrafficSchedule ---------------------------------------------------------------------
+
+void TrafficSchedule::start(Kernel& kernel, OwnerId owner, std::span<const Node> nodes) {
+  kernel_ = &kernel;
+  owner_ = owner;
+  members_.clear();
+  cycle_.clear();
+  entries_.clear();
+  slot_ = 0;
+  for (const Node& n : nodes) n.generator->prepare(kernel, n.owner, n.jitter);
+
+  // The members and their common cycle: from the largest of their starts of repetition, the
+  // least common multiple of their hyperperiods; a node that would make it over an hour
+  // runs alone.
+  constexpr std::int64_t max_length = 3'600'000'000'000;
+  constexpr std::size_t max_releases = 1'048'576;
+  std::int64_t length = 1;
+  std::int64_t begin = 0;
+  for (const Node& n : nodes) {
+    const TrafficGenerator& g = *n.generator;
+    if (!g.repeats()) continue;
+    const std::int64_t factor = g.cycle_length_ / std::gcd(length, g.cycle_length_);
+    if (length > max_length / factor) continue;
+    length *= factor;
+    begin = std::max(begin, g.cycle_begin_);
+    members_.push_back(n.generator);
+  }
+  std::size_t releases = 0;
+  for (const TrafficGenerator* g : members_)
+    for (const PeriodicMessage& m : g->config_.messages) releases += static_cast<std::size_t>(length / m.period.count());
+  if (members_.size() < 2 || releases > max_releases) members_.clear();
+
+  if (!members_.empty()) {
+    // Every release in [begin, begin + length), member by member and message by message;
+    // a stable sort by time keeps that order within an instant.
+    struct Timed {
+      std::int64_t offset;
+      Entry entry;
+    };
+    std::vector<Timed> all;
+    all.reserve(releases);
+    for (std::uint32_t i = 0; i < members_.size(); ++i) {
+      const auto& messages = members_[i]->config_.messages;
+      for (std::uint32_t k = 0; k < messages.size(); ++k) {
+        const std::int64_t period = messages[k].period.count();
+        const std::int64_t offset = messages[k].offset.count();  // at most begin, the largest offset
+        const std::int64_t skipped = (begin - offset + period - 1) / period;
+        for (std::int64_t t = offset + skipped * period; t < begin + length; t += period)
+          all.push_back({t - begin, {i, k}});
+      }
+    }
+    std::stable_sort(all.begin(), all.end(), [](const Timed& a, const Timed& b) { return a.offset < b.offset; });
+    for (const Timed& r : all) {
+      if (cycle_.empty() || cycle_.back().offset != r.offset)
+        cycle_.push_back({r.offset, static_cast<std::uint32_t>(entries_.size()), 0});
+      entries_.push_back(r.entry);
+      ++cycle_.back().count;
+    }
+    length_ = length;
+    start_ = begin;
+    for (TrafficGenerator* g : members_) g->hand_over_at(begin);
+  }
+  for (const Node& n : nodes) n.generator->schedule_first();
+  if (!members_.empty())
+    kernel.schedule_at(TimePoint{Duration{start_ + cycle_[0].offset}}, Phase::ecu,
+                       Callback::member<&TrafficSchedule::on_release>(this), owner_);
+}
+
+void TrafficSchedule::on_release() {
+  const Slot& s = cycle_[slot_];
+  for (std::uint32_t i = s.first; i < s.first + s.count; ++i) {
+    const Entry& e = entries_[i];
+    TrafficGenerator& g = *members_[e.member];
+    try {
+      g.release(e.message);
+    } catch (const Error& error) {
+      // The event is the schedule's: the node it happened to is named here.
+      throw Error(static_cast<errc>(error.code().value()),
+                  fmt::format("traffic node '{}': {}", g.config_.name, error.what()));
+    }
+  }
+  if (++slot_ == cycle_.size()) {
+    slot_ = 0;
+    start_ += length_;
+  }
+  kernel_->schedule_at(TimePoint{Duration{start_ + cycle_[slot_].offset}}, Phase::ecu,
+                       Callback::member<&TrafficSchedule::on_release>(this), owner_);
 }
 
 }  // namespace vecusim::bus

@@ -1,6 +1,8 @@
 // Traffic generator: release times, jitter bounds, payloads, configuration checks.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <memory>
 #include <random>
 #include <string>
 #include <tuple>
@@ -139,6 +141,131 @@ TEST(TrafficGenerator, JitterFreeReleasesFollowTheDefinitionOverManyHyperperiods
           expected.emplace_back(t, m.id.value, static_cast<std::uint8_t>(instance[i]++));
       }
     ASSERT_EQ(seen.frames, expected) << "trial " << trial;
+  }
+}
+
+// Nodes started through a TrafficSchedule release exactly as each started alone: the same
+// frames, queued, arbitrated and ended at the same times, with fewer kernel events; every
+// release is where the definition puts it. Random sets of nodes with and without offsets,
+// and a node with jitter, which runs alone.
+TEST(TrafficSchedule, SharedEventsGiveTheFramesOfNodesStartedAlone) {
+  std::mt19937 rng(3);
+  const int periods_ms[] = {1, 2, 4, 5, 10, 20, 25, 50, 100};
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<TrafficNodeConfig> configs(2 + rng() % 5);
+    std::uint32_t next_id = 0x100;
+    for (std::size_t n = 0; n < configs.size(); ++n) {
+      configs[n].name = "node" + std::to_string(n);
+      const int messages = 1 + static_cast<int>(rng() % 4);
+      for (int i = 0; i < messages; ++i) {
+        PeriodicMessage m;
+        m.id = CanId::standard(next_id);
+        next_id += 1 + static_cast<std::uint32_t>(rng() % 16);
+        m.period = std::chrono::milliseconds(periods_ms[rng() % std::size(periods_ms)]);
+        m.offset = trial % 3 == 0 ? Duration{0} : std::chrono::microseconds(rng() % 7'000);
+        m.payload = PeriodicMessage::Payload::counter;
+        configs[n].messages.push_back(m);
+      }
+    }
+    if (trial % 4 == 1) configs.back().messages[0].jitter = configs.back().messages[0].period / 3;
+
+    struct Frame {
+      std::string sender;
+      std::uint32_t id;
+      std::uint64_t counter;
+      std::int64_t queued, start, end;
+      bool operator==(const Frame&) const = default;
+    };
+    auto run = [&](bool shared, std::uint64_t& events, std::size_t& merged) {
+      Kernel k(9);
+      CanBus can{BusConfig{"b", false, {500'000, 0}, StuffingMode::exact, BusTiming::exact}};
+      can.bind(k);
+      std::vector<std::unique_ptr<TrafficGenerator>> nodes;
+      for (const auto& c : configs) {
+        nodes.push_back(std::make_unique<TrafficGenerator>(c, false));
+        nodes.back()->attach(can);
+      }
+      struct Seen {
+        CanBus* bus;
+        std::vector<Frame> frames;
+        void on(const Transmission& t) {
+          std::uint64_t counter;
+          std::memcpy(&counter, t.frame.data.data(), 8);
+          frames.push_back({std::string(bus->device(t.sender).name()), t.frame.id.value, counter,
+                            t.queued.time_since_epoch().count(), t.arbitration_start.time_since_epoch().count(),
+                            t.end.time_since_epoch().count()});
+        }
+      } seen{&can, {}};
+      can.add_observer(FrameHandler::member<&Seen::on>(&seen));
+      std::vector<TrafficSchedule::Node> list;
+      for (auto& g : nodes) {
+        bool jitter = false;
+        for (const auto& m : g->config().messages) jitter = jitter || m.jitter.count() > 0;
+        list.push_back({g.get(), OwnerId{}, jitter ? &k.random(g->config().name) : nullptr});
+      }
+      TrafficSchedule schedule;
+      if (shared) {
+        schedule.start(k, OwnerId{}, list);
+      } else {
+        for (const auto& n : list) n.generator->start(k, n.owner, n.jitter);
+      }
+      k.run_until(TimePoint{400ms});
+      events = k.events_dispatched();
+      merged = schedule.merged();
+      return seen.frames;
+    };
+    std::uint64_t alone_events = 0, shared_events = 0;
+    std::size_t merged = 0, unused = 0;
+    const auto alone = run(false, alone_events, unused);
+    const auto together = run(true, shared_events, merged);
+    ASSERT_EQ(together, alone) << "trial " << trial;
+    // A single repeating node has nothing to share its events with and runs alone.
+    const std::size_t repeating = configs.size() - (trial % 4 == 1 ? 1 : 0);
+    EXPECT_EQ(merged, repeating >= 2 ? repeating : 0) << "trial " << trial;
+    // One event per instant at which any node releases: fewer wherever releases coincide,
+    // as they all do at t = 0 without offsets.
+    EXPECT_LE(shared_events, alone_events) << "trial " << trial;
+    if (trial % 3 == 0 && merged > 0) {
+      EXPECT_LT(shared_events, alone_events) << "trial " << trial;
+    }
+    // Where the definition puts each release (nodes without jitter).
+    for (const Frame& f : together)
+      for (const auto& c : configs)
+        for (const auto& m : c.messages)
+          if (m.id.value == f.id && m.jitter.count() == 0) {
+            ASSERT_EQ(f.queued, m.offset.count() + static_cast<std::int64_t>(f.counter) * m.period.count());
+          }
+  }
+}
+
+// A release that fails in a shared event (a full queue that must not drop) names its node.
+TEST(TrafficSchedule, AFailedReleaseNamesItsNode) {
+  Kernel k;
+  CanBus can{BusConfig{}};
+  can.bind(k);
+  std::vector<std::unique_ptr<TrafficGenerator>> nodes;
+  for (int n = 0; n < 2; ++n) {
+    TrafficNodeConfig c;
+    c.name = n == 0 ? "quiet" : "flood";
+    c.queue = {QueueOrder::priority, 1, OverflowPolicy::error};
+    for (int i = 0; i < (n == 0 ? 1 : 3); ++i) {
+      PeriodicMessage m;
+      m.id = CanId::standard(static_cast<std::uint32_t>(0x100 * (n + 1) + i));
+      m.period = 10ms;
+      c.messages.push_back(m);
+    }
+    nodes.push_back(std::make_unique<TrafficGenerator>(c, false));
+    nodes.back()->attach(can);
+  }
+  const TrafficSchedule::Node list[] = {{nodes[0].get(), OwnerId{}, nullptr}, {nodes[1].get(), OwnerId{}, nullptr}};
+  TrafficSchedule schedule;
+  schedule.start(k, k.add_owner("rest-bus"), list);
+  try {
+    k.run_until(TimePoint{1s});
+    FAIL() << "the full queue did not stop the run";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("traffic node 'flood': transmit queue full"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rest-bus"), std::string::npos) << e.what();
   }
 }
 

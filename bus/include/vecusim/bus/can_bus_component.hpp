@@ -103,6 +103,7 @@ class CanBusComponent : public Component {
   Kernel* kernel_ = nullptr;
   CanBus bus_;
   std::vector<std::unique_ptr<TrafficGenerator>> generators_;
+  TrafficSchedule traffic_;
   std::vector<DeclaredMessage> declared_;
   std::shared_ptr<FrameLogFile> file_;
   std::unique_ptr<FrameLog> log_;

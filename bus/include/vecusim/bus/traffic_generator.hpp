@@ -14,6 +14,9 @@
 // table from then on (a heap until then); a release then costs no heap operation. Nodes
 // whose hyperperiod is over an hour or holds more than 65 536 releases keep the heap.
 //
+// Several such nodes can share one event per release instant instead of one each: see
+// TrafficSchedule below.
+//
 // Rounds mode (round_frames > 0; the W1 benchmark's traffic): no periods. At t = 0 the node
 // queues instance 0 of each of its messages; then it counts the frames it sees end on the
 // bus (its own confirmations and every reception) and, each time the count reaches
@@ -25,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -85,6 +89,19 @@ class TrafficGenerator {
   std::uint64_t released() const noexcept { return released_; }
 
  private:
+  friend class TrafficSchedule;
+  // start() in two steps: the checks and the table, then the first event.
+  void prepare(Kernel& kernel, OwnerId owner, RandomStream* jitter);
+  void schedule_first();
+  // From `time` on the node's releases belong to a TrafficSchedule: it schedules none of its
+  // own at or after it.
+  void hand_over_at(std::int64_t time) noexcept { handover_ = time; }
+  void release(std::uint32_t message) {
+    nic_->enqueue_valid(config_.messages[message].frame(instance_[message]++));
+    ++released_;
+  }
+  bool repeats() const noexcept { return config_.round_frames == 0 && !cycle_.empty(); }
+
   struct Release {
     std::int64_t time;  // ns
     std::uint32_t message;
@@ -99,6 +116,7 @@ class TrafficGenerator {
   void build_cycle();
   void on_cycle_release();
   void schedule_release(std::int64_t time);
+  void schedule_cycle_release();  // the table's next slot
 
   // One instant of the hyperperiod: its time from the cycle's start and its messages, a
   // range of cycle_messages_ in release order.
@@ -123,6 +141,51 @@ class TrafficGenerator {
   std::size_t slot_ = 0;          // the next slot to release
   std::uint64_t released_ = 0;
   std::uint32_t seen_ = 0;  // rounds mode: frames seen in this round
+  std::int64_t handover_ = INT64_MAX;
+};
+
+/// Traffic nodes that release together: the nodes whose releases repeat (no jitter, a
+/// hyperperiod of at most an hour) share one kernel event per instant at which any of them
+/// releases, instead of one event per node and instant. From the largest of their offsets on
+/// (each node runs alone until then), the schedule replays the releases of all of them over
+/// the least common multiple of their periods, at each instant node by node in the order
+/// given to start(), each node's messages in message order. Which node queues first at an
+/// instant changes nothing on the bus (every node has its own transmit queue, arbitration
+/// goes by identifier); it is the order of their trace records when queues overflow. Nodes
+/// that do not repeat, or a merged table of more than 1 048 576 releases, run alone.
+class TrafficSchedule {
+ public:
+  struct Node {
+    TrafficGenerator* generator;
+    OwnerId owner;        ///< for the events the node schedules alone
+    RandomStream* jitter;  ///< as for TrafficGenerator::start()
+  };
+  /// Starts every node (each attached to its bus); the shared events belong to `owner`.
+  /// Errors of a node's releases (a full queue with OverflowPolicy::error) name the node.
+  void start(Kernel& kernel, OwnerId owner, std::span<const Node> nodes);
+
+  /// The nodes that release through the shared events.
+  std::size_t merged() const noexcept { return members_.size(); }
+
+ private:
+  struct Entry {
+    std::uint32_t member;
+    std::uint32_t message;
+  };
+  struct Slot {
+    std::int64_t offset;  // from the cycle's start
+    std::uint32_t first, count;  // a range of entries_
+  };
+  void on_release();
+
+  Kernel* kernel_ = nullptr;
+  OwnerId owner_;
+  std::vector<TrafficGenerator*> members_;
+  std::vector<Slot> cycle_;
+  std::vector<Entry> entries_;
+  std::int64_t length_ = 0;
+  std::int64_t start_ = 0;  // of the current cycle
+  std::size_t slot_ = 0;
 };
 
 }  // namespace vecusim::bus
