@@ -46,10 +46,8 @@ void CanBus::bind(Kernel& kernel) {
   owner_ = kernel.add_owner(config_.name);
 }
 
-Kernel& CanBus::kernel() {
-  if (kernel_ == nullptr)
-    throw Error(errc::bad_value, fmt::format("bus '{}' is not bound to a kernel (CanBus::bind)", config_.name));
-  return *kernel_;
+void CanBus::throw_unbound() const {
+  throw Error(errc::bad_value, fmt::format("bus '{}' is not bound to a kernel (CanBus::bind)", config_.name));
 }
 
 NetworkInterface& CanBus::attach(std::string device, DeviceOptions options) {

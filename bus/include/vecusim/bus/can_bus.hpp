@@ -199,7 +199,12 @@ class CanBus {
     bool counts;
   };
 
-  Kernel& kernel();
+  Kernel& kernel() {  // inline: every queued frame asks it for the time
+    if (kernel_ == nullptr) [[unlikely]]
+      throw_unbound();
+    return *kernel_;
+  }
+  [[noreturn]] void throw_unbound() const;
   IdInfo& info(CanId id) { return ids_[info_index(id)]; }
   std::uint32_t info_index(CanId id) {
     const std::uint32_t found = id_index_.find(id);
