@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstring>
 #include <numeric>
+#include <span>
 
 #include <fmt/format.h>
 
@@ -20,6 +21,57 @@ struct Later {
     return a.time != b.time ? a.time > b.time : a.message > b.message;
   }
 };
+
+constexpr std::int64_t max_cycle_length = 3'600'000'000'000;  // an hour
+constexpr std::size_t max_node_releases = 65'536;             // in one node's cycle
+constexpr std::size_t max_shared_releases = 1'048'576;        // in a TrafficSchedule's
+
+// length = lcm(length, period), unless that is over max_cycle_length: then false and
+// length unchanged.
+bool extend_cycle(std::int64_t& length, std::int64_t period) noexcept {
+  const std::int64_t factor = period / std::gcd(length, period);
+  if (length > max_cycle_length / factor) return false;
+  length *= factor;
+  return true;
+}
+
+// Every release of the nodes' messages in [begin, begin + length), where every offset is at
+// most `begin`: at each instant node by node, each node's messages in order (the order of a
+// node's heap of next releases, (time, message)). Leaves `cycle` empty above `max_releases`.
+void fill_cycle(detail::ReleaseCycle& cycle, std::span<const std::vector<PeriodicMessage>* const> nodes,
+                std::int64_t begin, std::int64_t length, std::size_t max_releases) {
+  cycle = {};
+  std::size_t releases = 0;
+  for (const auto* messages : nodes)
+    for (const PeriodicMessage& m : *messages) releases += static_cast<std::size_t>(length / m.period.count());
+  if (releases > max_releases) return;
+  struct Timed {
+    std::int64_t offset;
+    detail::ReleaseCycle::Entry entry;
+  };
+  std::vector<Timed> all;
+  all.reserve(releases);
+  for (std::uint32_t n = 0; n < nodes.size(); ++n) {
+    const auto& messages = *nodes[n];
+    for (std::uint32_t k = 0; k < messages.size(); ++k) {
+      const std::int64_t period = messages[k].period.count();
+      const std::int64_t offset = messages[k].offset.count();
+      const std::int64_t skipped = (begin - offset + period - 1) / period;  // releases before begin
+      for (std::int64_t t = offset + skipped * period; t < begin + length; t += period) all.push_back({t - begin, {n, k}});
+    }
+  }
+  // Generated node by node and message by message: a stable sort by time keeps that order
+  // within an instant.
+  std::stable_sort(all.begin(), all.end(), [](const Timed& a, const Timed& b) { return a.offset < b.offset; });
+  for (const Timed& r : all) {
+    if (cycle.slots.empty() || cycle.slots.back().offset != r.offset)
+      cycle.slots.push_back({r.offset, static_cast<std::uint32_t>(cycle.entries.size()), 0});
+    cycle.entries.push_back(r.entry);
+    ++cycle.slots.back().count;
+  }
+  cycle.begin = begin;
+  cycle.length = length;
+}
 
 }  // namespace
 
@@ -114,43 +166,15 @@ void TrafficGenerator::replace_earliest(Release r) {
 }
 
 void TrafficGenerator::build_cycle() {
-  cycle_.clear();
-  cycle_messages_.clear();
-  constexpr std::int64_t max_length = 3'600'000'000'000;  // an hour
-  constexpr std::size_t max_releases = 65'536;
+  cycle_ = {};
   std::int64_t length = 1;
   std::int64_t begin = 0;
   for (const PeriodicMessage& m : config_.messages) {
-    if (m.jitter.count() > 0) return;
-    const std::int64_t period = m.period.count();
-    const std::int64_t factor = period / std::gcd(length, period);
-    if (length > max_length / factor) return;
-    length *= factor;
+    if (m.jitter.count() > 0 || !extend_cycle(length, m.period.count())) return;
     begin = std::max(begin, m.offset.count());
   }
-  std::size_t releases = 0;
-  for (const PeriodicMessage& m : config_.messages) {
-    releases += static_cast<std::size_t>(length / m.period.count());
-    if (releases > max_releases) return;
-  }
-  // Every release in [begin, begin + length), in the order of the heap: (time, message).
-  std::vector<Release> all;
-  all.reserve(releases);
-  for (std::uint32_t k = 0; k < config_.messages.size(); ++k) {
-    const PeriodicMessage& m = config_.messages[k];
-    const std::int64_t period = m.period.count();
-    const std::int64_t skipped = (begin - m.offset.count() + period - 1) / period;  // releases before begin
-    for (std::int64_t t = m.offset.count() + skipped * period; t < begin + length; t += period) all.push_back({t, k});
-  }
-  std::sort(all.begin(), all.end(), [](const Release& a, const Release& b) { return Later{}(b, a); });
-  for (const Release& r : all) {
-    if (cycle_.empty() || cycle_.back().offset != r.time - begin)
-      cycle_.push_back({r.time - begin, static_cast<std::uint32_t>(cycle_messages_.size()), 0});
-    cycle_messages_.push_back(r.message);
-    ++cycle_.back().count;
-  }
-  cycle_length_ = length;
-  cycle_begin_ = begin;
+  const std::vector<PeriodicMessage>* nodes[] = {&config_.messages};
+  fill_cycle(cycle_, nodes, begin, length, max_node_releases);
 }
 
 void TrafficGenerator::start(Kernel& kernel, OwnerId owner, RandomStream* jitter) {
@@ -171,7 +195,7 @@ void TrafficGenerator::prepare(Kernel& kernel, OwnerId owner, RandomStream* jitt
   heap_.clear();
   build_cycle();
   slot_ = 0;
-  cycle_start_ = cycle_begin_;
+  cycle_start_ = cycle_.begin;
 }
 
 void TrafficGenerator::schedule_first() {
@@ -179,7 +203,7 @@ void TrafficGenerator::schedule_first() {
     kernel_->schedule_at(TimePoint{}, Phase::ecu, Callback::member<&TrafficGenerator::on_first_round>(this), owner_);
     return;
   }
-  if (!cycle_.empty() && cycle_begin_ == 0) {  // the table from the first release on
+  if (!cycle_.empty() && cycle_.begin == 0) {  // the table from the first release on
     schedule_cycle_release();
     return;
   }
@@ -188,7 +212,7 @@ void TrafficGenerator::schedule_first() {
 }
 
 void TrafficGenerator::schedule_cycle_release() {
-  const std::int64_t time = cycle_start_ + cycle_[slot_].offset;
+  const std::int64_t time = cycle_start_ + cycle_.slots[slot_].offset;
   if (time >= handover_) return;
   kernel_->schedule_at(TimePoint{Duration{time}}, Phase::ecu, Callback::member<&TrafficGenerator::on_cycle_release>(this),
                        owner_);
@@ -196,7 +220,7 @@ void TrafficGenerator::schedule_cycle_release() {
 
 void TrafficGenerator::schedule_release(std::int64_t time) {
   // Once the releases repeat, the table takes over: its first slot is the heap's next release.
-  if (!cycle_.empty() && time >= cycle_begin_) {
+  if (!cycle_.empty() && time >= cycle_.begin) {
     schedule_cycle_release();
     return;
   }
@@ -216,13 +240,11 @@ void TrafficGenerator::on_release() {
 }
 
 void TrafficGenerator::on_cycle_release() {
-  const CycleSlot& s = cycle_[slot_];
-  for (std::uint32_t i = s.first; i < s.first + s.count; ++i) {
-    release(cycle_messages_[i]);
-  }
-  if (++slot_ == cycle_.size()) {
+  const detail::ReleaseCycle::Slot& s = cycle_.slots[slot_];
+  for (std::uint32_t i = s.first; i < s.first + s.count; ++i) release(cycle_.entries[i].message);
+  if (++slot_ == cycle_.slots.size()) {
     slot_ = 0;
-    cycle_start_ += cycle_length_;
+    cycle_start_ += cycle_.length;
   }
   schedule_cycle_release();
 }
@@ -245,73 +267,41 @@ void TrafficSchedule::start(Kernel& kernel, OwnerId owner, std::span<const Node>
   kernel_ = &kernel;
   owner_ = owner;
   members_.clear();
-  cycle_.clear();
-  entries_.clear();
+  cycle_ = {};
   slot_ = 0;
   for (const Node& n : nodes) n.generator->prepare(kernel, n.owner, n.jitter);
 
   // The members and their common cycle: from the largest of their starts of repetition, the
   // least common multiple of their hyperperiods; a node that would make it over an hour
   // runs alone.
-  constexpr std::int64_t max_length = 3'600'000'000'000;
-  constexpr std::size_t max_releases = 1'048'576;
   std::int64_t length = 1;
   std::int64_t begin = 0;
+  std::vector<const std::vector<PeriodicMessage>*> messages;
   for (const Node& n : nodes) {
     const TrafficGenerator& g = *n.generator;
-    if (!g.repeats()) continue;
-    const std::int64_t factor = g.cycle_length_ / std::gcd(length, g.cycle_length_);
-    if (length > max_length / factor) continue;
-    length *= factor;
-    begin = std::max(begin, g.cycle_begin_);
+    if (!g.repeats() || !extend_cycle(length, g.cycle_.length)) continue;
+    begin = std::max(begin, g.cycle_.begin);
     members_.push_back(n.generator);
+    messages.push_back(&g.config_.messages);
   }
-  std::size_t releases = 0;
-  for (const TrafficGenerator* g : members_)
-    for (const PeriodicMessage& m : g->config_.messages) releases += static_cast<std::size_t>(length / m.period.count());
-  if (members_.size() < 2 || releases > max_releases) members_.clear();
-
-  if (!members_.empty()) {
-    // Every release in [begin, begin + length), member by member and message by message;
-    // a stable sort by time keeps that order within an instant.
-    struct Timed {
-      std::int64_t offset;
-      Entry entry;
-    };
-    std::vector<Timed> all;
-    all.reserve(releases);
-    for (std::uint32_t i = 0; i < members_.size(); ++i) {
-      const auto& messages = members_[i]->config_.messages;
-      for (std::uint32_t k = 0; k < messages.size(); ++k) {
-        const std::int64_t period = messages[k].period.count();
-        const std::int64_t offset = messages[k].offset.count();  // at most begin, the largest offset
-        const std::int64_t skipped = (begin - offset + period - 1) / period;
-        for (std::int64_t t = offset + skipped * period; t < begin + length; t += period)
-          all.push_back({t - begin, {i, k}});
-      }
-    }
-    std::stable_sort(all.begin(), all.end(), [](const Timed& a, const Timed& b) { return a.offset < b.offset; });
-    for (const Timed& r : all) {
-      if (cycle_.empty() || cycle_.back().offset != r.offset)
-        cycle_.push_back({r.offset, static_cast<std::uint32_t>(entries_.size()), 0});
-      entries_.push_back(r.entry);
-      ++cycle_.back().count;
-    }
-    length_ = length;
+  if (members_.size() >= 2) fill_cycle(cycle_, messages, begin, length, max_shared_releases);
+  if (cycle_.empty()) {
+    members_.clear();
+  } else {
     start_ = begin;
     for (TrafficGenerator* g : members_) g->hand_over_at(begin);
   }
   for (const Node& n : nodes) n.generator->schedule_first();
-  if (!members_.empty())
-    kernel.schedule_at(TimePoint{Duration{start_ + cycle_[0].offset}}, Phase::ecu,
+  if (!cycle_.empty())
+    kernel.schedule_at(TimePoint{Duration{start_ + cycle_.slots[0].offset}}, Phase::ecu,
                        Callback::member<&TrafficSchedule::on_release>(this), owner_);
 }
 
 void TrafficSchedule::on_release() {
-  const Slot& s = cycle_[slot_];
+  const detail::ReleaseCycle::Slot& s = cycle_.slots[slot_];
   for (std::uint32_t i = s.first; i < s.first + s.count; ++i) {
-    const Entry& e = entries_[i];
-    TrafficGenerator& g = *members_[e.member];
+    const detail::ReleaseCycle::Entry& e = cycle_.entries[i];
+    TrafficGenerator& g = *members_[e.node];
     try {
       g.release(e.message);
     } catch (const Error& error) {
@@ -320,11 +310,11 @@ void TrafficSchedule::on_release() {
                   fmt::format("traffic node '{}': {}", g.config_.name, error.what()));
     }
   }
-  if (++slot_ == cycle_.size()) {
+  if (++slot_ == cycle_.slots.size()) {
     slot_ = 0;
-    start_ += length_;
+    start_ += cycle_.length;
   }
-  kernel_->schedule_at(TimePoint{Duration{start_ + cycle_[slot_].offset}}, Phase::ecu,
+  kernel_->schedule_at(TimePoint{Duration{start_ + cycle_.slots[slot_].offset}}, Phase::ecu,
                        Callback::member<&TrafficSchedule::on_release>(this), owner_);
 }
 

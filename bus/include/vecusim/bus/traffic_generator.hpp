@@ -70,6 +70,28 @@ struct TrafficNodeConfig {
 /// identifier, FD on an FD bus), unique identifiers.
 std::optional<std::string> validate(const TrafficNodeConfig& node, bool bus_allows_fd);
 
+namespace detail {
+
+/// Releases that repeat, as one cycle of them: a slot per instant, in time order, each a
+/// range of entries (which message of which node), replayed from `begin` every `length`.
+struct ReleaseCycle {
+  struct Slot {
+    std::int64_t offset;  ///< ns from the cycle's start
+    std::uint32_t first, count;
+  };
+  struct Entry {
+    std::uint32_t node;  ///< 0 for a node's own cycle
+    std::uint32_t message;
+  };
+  std::vector<Slot> slots;
+  std::vector<Entry> entries;
+  std::int64_t begin = 0;   ///< ns, where the releases start to repeat
+  std::int64_t length = 0;  ///< ns
+  bool empty() const noexcept { return slots.empty(); }
+};
+
+}  // namespace detail
+
 class TrafficGenerator {
  public:
   /// Throws vecusim::Error (bad_value) with validate()'s reason.
@@ -118,12 +140,6 @@ class TrafficGenerator {
   void schedule_release(std::int64_t time);
   void schedule_cycle_release();  // the table's next slot
 
-  // One instant of the hyperperiod: its time from the cycle's start and its messages, a
-  // range of cycle_messages_ in release order.
-  struct CycleSlot {
-    std::int64_t offset;
-    std::uint32_t first, count;
-  };
 
   TrafficNodeConfig config_;
   NetworkInterface* nic_ = nullptr;
@@ -132,11 +148,8 @@ class TrafficGenerator {
   RandomStream* jitter_ = nullptr;
   std::vector<std::uint64_t> instance_;  // per message: the next instance number
   std::vector<Release> heap_;            // min-heap on (time, message)
-  // The replayed hyperperiod (empty: heap only). Cycles start at cycle_begin_ + n * length.
-  std::vector<CycleSlot> cycle_;
-  std::vector<std::uint32_t> cycle_messages_;
-  std::int64_t cycle_length_ = 0;
-  std::int64_t cycle_begin_ = 0;  // the largest offset: where the releases start to repeat
+  // The replayed hyperperiod (empty: heap only), from the largest offset on.
+  detail::ReleaseCycle cycle_;
   std::int64_t cycle_start_ = 0;  // of the current cycle
   std::size_t slot_ = 0;          // the next slot to release
   std::uint64_t released_ = 0;
@@ -168,23 +181,13 @@ class TrafficSchedule {
   std::size_t merged() const noexcept { return members_.size(); }
 
  private:
-  struct Entry {
-    std::uint32_t member;
-    std::uint32_t message;
-  };
-  struct Slot {
-    std::int64_t offset;  // from the cycle's start
-    std::uint32_t first, count;  // a range of entries_
-  };
   void on_release();
 
   Kernel* kernel_ = nullptr;
   OwnerId owner_;
   std::vector<TrafficGenerator*> members_;
-  std::vector<Slot> cycle_;
-  std::vector<Entry> entries_;
-  std::int64_t length_ = 0;
-  std::int64_t start_ = 0;  // of the current cycle
+  detail::ReleaseCycle cycle_;  // Entry::node indexes members_
+  std::int64_t start_ = 0;      // of the current cycle
   std::size_t slot_ = 0;
 };
 
