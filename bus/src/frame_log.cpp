@@ -1,6 +1,7 @@
 #include "frame_log.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "vecusim/csv_text.hpp"
 
@@ -45,8 +46,14 @@ void FrameLog::on_frame(const Transmission& t) {
   p = std::copy(bus_name_.begin(), bus_name_.end(), p);
   *p++ = ',';
   p = std::copy(sender.begin(), sender.end(), p);
-  p = fmt::format_to(p, FMT_COMPILE(",0x{:X},{},{},{},{},"), f.id.value, f.id.extended ? 1 : 0, f.fd ? 1 : 0,
-                     f.brs ? 1 : 0, f.dlc);
+  std::memcpy(p, ",0x", 3);
+  p = write_hex(p + 3, f.id.value);
+  const char flags[6] = {',', f.id.extended ? '1' : '0', ',', f.fd ? '1' : '0', ',', f.brs ? '1' : '0'};
+  std::memcpy(p, flags, sizeof flags);
+  p += sizeof flags;
+  *p++ = ',';
+  p = write_number(p, std::uint64_t{f.dlc});
+  *p++ = ',';
   for (std::uint8_t b : f.payload()) {
     *p++ = hex[b >> 4];
     *p++ = hex[b & 15];
@@ -57,7 +64,13 @@ void FrameLog::on_frame(const Transmission& t) {
   p = write_seconds(p, t.arbitration_start.time_since_epoch());
   *p++ = ',';
   p = write_seconds(p, t.end.time_since_epoch());
-  p = fmt::format_to(p, FMT_COMPILE(",{},{},{}\n"), t.bits.total, t.bits.all_stuff(), t.attempts);
+  *p++ = ',';
+  p = write_number(p, std::uint64_t{t.bits.total});
+  *p++ = ',';
+  p = write_number(p, std::uint64_t{t.bits.all_stuff()});
+  *p++ = ',';
+  p = write_number(p, std::uint64_t{t.attempts});
+  *p++ = '\n';
   buffer.resize(static_cast<std::size_t>(p - buffer.data()));
   file_->flush_if_full();
 }

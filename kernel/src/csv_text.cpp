@@ -5,6 +5,7 @@
 // signals.csv has a double in nearly every field.
 #include "vecusim/csv_text.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -136,6 +137,24 @@ char* write_number(char* out, double value) noexcept {
     p = write_digits(p, decimal.significand, size);
   }
   return p;
+}
+
+char* write_number(char* out, std::uint64_t value) noexcept { return write_digits(out, value); }
+
+char* write_number(char* out, std::int64_t value) noexcept {
+  if (value < 0) *out++ = '-';
+  // The magnitude in unsigned arithmetic: -INT64_MIN does not fit an int64_t.
+  return write_digits(out, value < 0 ? 0 - static_cast<std::uint64_t>(value) : static_cast<std::uint64_t>(value));
+}
+
+char* write_hex(char* out, std::uint64_t value) noexcept {
+  static constexpr char hex[] = "0123456789ABCDEF";
+  const int count = std::max(1, (static_cast<int>(std::bit_width(value)) + 3) / 4);
+  for (int i = count - 1; i >= 0; --i) {
+    out[i] = hex[value & 15];
+    value >>= 4;
+  }
+  return out + count;
 }
 
 char* write_seconds(char* out, Duration d) noexcept {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,7 @@
 #include "vecusim/bus/scenario_section.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/scenario.hpp"
+#include "frame_log.hpp"
 
 namespace vecusim::bus {
 namespace {
@@ -418,6 +420,47 @@ TEST(BusScenario, RoundsModeKeys) {
             "\"rounds\"");
   EXPECT_EQ(error_of("[[bus]]\nname = \"b\"\n[[bus.node]]\nname = \"n\"\nround_frames = 2\n"),
             "test.toml:5:16: error: [[bus.node]] 'n' of bus 'b': 'round_frames' needs mode = \"rounds\"");
+}
+
+}  // namespace
+}  // namespace vecusim::bus
+
+namespace vecusim::bus {
+namespace {
+
+// can_frames.csv rows with every field that is not the default (an extended identifier,
+// the FD and BRS flags, a DLC of 9 (12 bytes), times with decimals, fixed stuff bits, a
+// lost arbitration), then an FD frame without BRS; written out by hand from the header.
+TEST(FrameLog, ARowHasEveryFieldInTheHeadersOrder) {
+  BusConfig config;
+  config.name = "pt";
+  config.fd = true;
+  CanBus bus{config};
+  DeviceOptions fd;
+  fd.fd = true;
+  bus.attach("ecu", fd);
+  FrameLogFile file;
+  FrameLog log(file, bus);
+  Transmission t;
+  t.frame.id = CanId::extended_id(0x18DAF110);
+  t.frame.fd = true;
+  t.frame.brs = true;
+  t.frame.dlc = 9;
+  for (std::uint8_t i = 0; i < 12; ++i) t.frame.data[i] = static_cast<std::uint8_t>(i * 17);
+  t.sender = NodeIndex{0};
+  t.queued = TimePoint{std::chrono::microseconds(1500)};
+  t.arbitration_start = TimePoint{std::chrono::microseconds(1750)};
+  t.end = TimePoint{std::chrono::nanoseconds(1'982'125)};
+  t.bits = {189, 11, 6, 120};
+  t.attempts = 2;
+  log.on_frame(t);
+  t.frame = CanFrame::make(CanId::standard(0x7), std::vector<std::uint8_t>{0xAB}, true, false);
+  t.bits = {56, 3, 0, 0};
+  t.attempts = 1;
+  log.on_frame(t);
+  EXPECT_EQ(fmt::to_string(file.buffer()),
+            "pt,ecu,0x18DAF110,1,1,1,9,00112233445566778899AABB,0.0015,0.00175,0.001982125,189,17,2\n"
+            "pt,ecu,0x7,0,1,0,1,AB,0.0015,0.00175,0.001982125,56,3,1\n");
 }
 
 }  // namespace

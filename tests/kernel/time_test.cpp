@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -172,6 +173,30 @@ TEST(CsvText, DoublesHaveFmtsTextInEveryRange) {
     values.push_back(v);
   }
   for (double v : values) EXPECT_EQ(text_of(v), fmt::format("{}", v)) << fmt::format("{:a}", v);
+}
+
+TEST(CsvText, IntegersHaveFmtsText) {
+  auto text = [](auto write) {
+    char room[max_number_text];
+    return std::string(room, write(room));
+  };
+  std::mt19937_64 rng(17);
+  std::vector<std::uint64_t> values = {0, 1, 9, 10, 99, 100, 0xFF, 0x100, 0x7FF, 0x1FFFFFFF,
+                                       std::numeric_limits<std::uint64_t>::max()};
+  for (std::uint64_t p = 1; p <= std::numeric_limits<std::uint64_t>::max() / 10; p *= 10) {
+    values.push_back(p - 1);
+    values.push_back(p);
+  }
+  for (int i = 0; i < 20'000; ++i) values.push_back(rng() >> (rng() % 64));
+  for (std::uint64_t v : values) {
+    EXPECT_EQ(text([&](char* out) { return write_number(out, v); }), fmt::format("{}", v));
+    EXPECT_EQ(text([&](char* out) { return write_hex(out, v); }), fmt::format("{:X}", v));
+    const auto s = static_cast<std::int64_t>(v);
+    EXPECT_EQ(text([&](char* out) { return write_number(out, s); }), fmt::format("{}", s));
+    EXPECT_EQ(text([&](char* out) { return write_number(out, -s); }), fmt::format("{}", -s)) << v;
+  }
+  const std::int64_t lowest = std::numeric_limits<std::int64_t>::min();
+  EXPECT_EQ(text([&](char* out) { return write_number(out, lowest); }), "-9223372036854775808");
 }
 
 // The writer's texts stay within max_number_text characters: what follows them in a row's

@@ -28,10 +28,10 @@ char* write_seconds(char* out, Duration d) noexcept;
 char* write_number(char* out, double value) noexcept;
 
 /// fmt::format("{}", value).
-inline char* write_number(char* out, std::int64_t value) noexcept { return fmt::format_to(out, FMT_COMPILE("{}"), value); }
-inline char* write_number(char* out, std::uint64_t value) noexcept {
-  return fmt::format_to(out, FMT_COMPILE("{}"), value);
-}
+char* write_number(char* out, std::int64_t value) noexcept;
+char* write_number(char* out, std::uint64_t value) noexcept;
+/// fmt::format("{:X}", value): upper-case hex digits without leading zeros.
+char* write_hex(char* out, std::uint64_t value) noexcept;
 
 inline void append_seconds(fmt::memory_buffer& out, Duration d) {
   char text[max_number_text];
