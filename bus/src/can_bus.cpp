@@ -64,11 +64,12 @@ NetworkInterface& CanBus::attach(std::string device, DeviceOptions options) {
   candidates_.resize(static_cast<std::uint32_t>(devices_.size()));
   received_.push_back(0);
   fetch_list_.reserve(devices_.size());
-  // Which devices receive an identifier is worked out again when it is next sent.
-  fold_receptions();
-  for (IdInfo& i : ids_) i.receivers_known = false;
-  receivers_.clear();
-  ++attachments_;
+  // Which devices receive an identifier is worked out again when it is next sent; during a
+  // delivery, once it is over: the device joins after the frame being delivered.
+  if (delivering_)
+    receivers_stale_ = true;
+  else
+    forget_receivers();
   return *devices_.back();
 }
 

@@ -4,9 +4,9 @@
 // Delivery goes through one flat list of calls per identifier (worked out when the
 // identifier is first sent, and again after a device attached). The sender's own calls are
 // skipped as a range found once per change of sender, so that the loop over receivers has
-// no test but the one for a device attached meanwhile; receptions are counted in the calls
-// themselves (one increment next to the pointer that is loaded anyway) and added up per
-// device only when asked.
+// no test at all (a device attached meanwhile changes the lists only after the loop);
+// receptions are counted in the calls themselves (one increment next to the pointer that
+// is loaded anyway) and added up per device only when asked.
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -61,6 +61,26 @@ void write_trace_record(const Transmission& t, std::uint64_t bus_hash, std::uint
 
 }  // namespace
 
+// While a frame is being delivered; a callback that throws ends it too.
+class CanBus::Delivery {
+ public:
+  explicit Delivery(CanBus& bus) noexcept : bus_(bus) { bus_.delivering_ = true; }
+  ~Delivery() {
+    bus_.delivering_ = false;
+    if (bus_.receivers_stale_) bus_.forget_receivers();
+  }
+  Delivery(const Delivery&) = delete;
+  Delivery& operator=(const Delivery&) = delete;
+
+ private:
+  CanBus& bus_;
+};
+
+void CanBus::call(Receiver& r, const Transmission& t) {
+  ++r.delivered;
+  r.function(r.context, t);
+}
+
 void CanBus::deliver_pdu(void* device, const Transmission& t) {
   const PduHandler& h = static_cast<NetworkInterface*>(device)->options_.on_pdu;
   h.function(h.context, t.frame.id, t.frame.payload(), t.end);
@@ -103,6 +123,13 @@ void CanBus::find_sender(const std::vector<Receiver>& receivers, IdInfo& i, std:
   i.sender = sender;
 }
 
+void CanBus::forget_receivers() noexcept {
+  fold_receptions();
+  for (IdInfo& i : ids_) i.receivers_known = false;
+  receivers_.clear();
+  receivers_stale_ = false;
+}
+
 void CanBus::fold_receptions() noexcept {
   for (const Receiver& r : receivers_)
     if (r.counts) received_[r.node] += r.delivered;
@@ -137,24 +164,19 @@ void CanBus::complete(const Transmission& t) {
 
   IdInfo& info = ids_[id_slot];
   if (!info.receivers_known) resolve_receivers(info, t.frame.id);
-  if (info.sender != t.sender.value) find_sender(receivers_, info, t.sender.value);
-  // Two runs of calls: before the sender's and after them. The bounds are copied: a
-  // callback may add identifiers (moving ids_) or attach a device (rebuilding receivers_).
-  const std::uint32_t begin = info.receivers_begin;
-  const std::uint32_t sender_begin = info.sender_begin;
-  const std::uint32_t sender_end = info.sender_end;
-  const std::uint32_t end = info.receivers_begin + info.receivers_count;
-  const std::uint64_t attachments = attachments_;
-  auto run = [&](std::uint32_t from, std::uint32_t to) {
-    for (std::uint32_t k = from; k < to; ++k) {
-      Receiver& r = receivers_[k];
-      ++r.delivered;
-      r.function(r.context, t);  // the last use of r: the call may rebuild the lists
-      if (attachments_ != attachments) return false;  // a device attached meanwhile
-    }
-    return true;
-  };
-  if (run(begin, sender_begin)) run(sender_end, end);
+  if (info.receivers_count != 0) {
+    if (info.sender != t.sender.value) find_sender(receivers_, info, t.sender.value);
+    // Two runs of calls: before the sender's and after them. The bounds are copied: a
+    // callback may add identifiers (moving ids_). A device that attaches meanwhile leaves
+    // the lists as they are until the delivery is over (see attach()).
+    const std::uint32_t begin = info.receivers_begin;
+    const std::uint32_t sender_begin = info.sender_begin;
+    const std::uint32_t sender_end = info.sender_end;
+    const std::uint32_t end = info.receivers_begin + info.receivers_count;
+    const Delivery delivery(*this);
+    for (std::uint32_t k = begin; k < sender_begin; ++k) call(receivers_[k], t);
+    for (std::uint32_t k = sender_end; k < end; ++k) call(receivers_[k], t);
+  }
   ++sender.sent_;
   if (sender.layer() == Layer::driver) {
     sender.wants_fetch_ = true;

@@ -56,6 +56,13 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
 
 // Inlined into each entry point: it is the whole of their common path.
 [[gnu::always_inline]] inline TransmitQueue::Push NetworkInterface::enqueue(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
+  if (queue_.takes_directly()) [[likely]] {
+    if (removed_user != nullptr) *removed_user = 0;
+    // Behind the front, the frame the MAC offers is still the same one: only a new front
+    // changes the candidate (and the frame before it keeps the arbitrations it was in).
+    if (queue_.push_directly(frame, bus_->kernel().now(), user) == 0) bus_->queue_changed(*this);
+    return TransmitQueue::Push::queued;
+  }
   CanId dropped;
   const auto result = queue_.push(frame, bus_->kernel().now(), user, &dropped, removed_user);
   if (result != TransmitQueue::Push::queued) [[unlikely]] {

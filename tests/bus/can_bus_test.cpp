@@ -78,6 +78,41 @@ TEST_F(ThreeNodes, SenderGetsConfirmationNotItsOwnFrame) {
   EXPECT_EQ(a.confirmed[0].end - a.confirmed[0].start, duration_of(frame8(0x123, 7)));
 }
 
+// A device that attaches while a frame is being delivered (from a receiver's callback)
+// joins after that frame: it receives the next ones, and every other receiver still gets
+// the frame whose delivery it interrupted.
+TEST_F(ThreeNodes, ADeviceAttachingDuringADeliveryJoinsAfterThatFrame) {
+  struct Joiner {
+    CanBus* bus;
+    Recorder late;
+    bool attached = false;
+    void on_receive(const Transmission&) {
+      if (attached) return;
+      attached = true;
+      bus->attach("late", late.options());
+    }
+  } joiner{&bus, {}, false};
+  DeviceOptions o;
+  o.on_receive = FrameHandler::member<&Joiner::on_receive>(&joiner);
+  // "after" comes after the joiner in the delivery order.
+  NetworkInterface& nj = bus.attach("joiner", o);
+  Recorder after;
+  bus.attach("after", after.options());
+  na->add(frame8(0x100, 1));
+  na->add(frame8(0x101, 2));
+  kernel.run_until(TimePoint{1s});
+  EXPECT_EQ(b.received_ids(), (std::vector<std::uint32_t>{0x100, 0x101}));
+  EXPECT_EQ(c.received_ids(), (std::vector<std::uint32_t>{0x100, 0x101}));
+  EXPECT_EQ(listener.received_ids(), (std::vector<std::uint32_t>{0x100, 0x101}));
+  EXPECT_EQ(after.received_ids(), (std::vector<std::uint32_t>{0x100, 0x101}));
+  EXPECT_EQ(joiner.late.received_ids(), (std::vector<std::uint32_t>{0x101}));
+  EXPECT_EQ(nj.frames_received(), 2u);
+  EXPECT_EQ(bus.find_device("after")->frames_received(), 2u);
+  EXPECT_EQ(bus.find_device("late")->frames_received(), 1u);
+  EXPECT_EQ(nb->frames_received(), 2u);
+  EXPECT_EQ(na->frames_received(), 0u);
+}
+
 TEST_F(ThreeNodes, FrameQueuedWhileTheBusIsBusyWaitsForTheEndOfIntermission) {
   // 0x000 with 8 zero bytes: 127 bits = 254 us at 500 kbit/s (hand count in the timing tests).
   std::function<void()> first = [&] { nb->add(frame8(0x7FF)); };

@@ -155,7 +155,9 @@ class CanBus {
 
   /// Attaches a device. Names are unique on a bus (vecusim::Error bad_value otherwise); a
   /// driver-layer device needs a FrameSource. Devices may attach at any time; attaching
-  /// while frames flow resets the identifier -> receiver cache.
+  /// while frames flow resets the identifier -> receiver cache. A device that attaches in a
+  /// receiver's callback receives from the next frame on; the frame being delivered still
+  /// reaches every other receiver.
   NetworkInterface& attach(std::string device, DeviceOptions options);
   NetworkInterface* find_device(std::string_view device) noexcept;
   std::size_t device_count() const noexcept { return devices_.size(); }
@@ -235,6 +237,9 @@ class CanBus {
   void complete(const Transmission& t);
   void resolve_receivers(IdInfo& info, CanId id);
   static void find_sender(const std::vector<Receiver>& receivers, IdInfo& info, std::uint32_t sender) noexcept;
+  class Delivery;
+  static void call(Receiver& receiver, const Transmission& transmission);
+  void forget_receivers() noexcept;  // the lists are built again as identifiers are sent
   void fold_receptions() noexcept;
   std::uint64_t receptions(NodeIndex device) const noexcept;
   static void deliver_pdu(void* device, const Transmission& transmission);
@@ -261,7 +266,8 @@ class CanBus {
   detail::IdIndex id_index_;
   std::vector<IdInfo> ids_;
   std::vector<Receiver> receivers_;
-  std::uint64_t attachments_ = 0;        // devices attached so far: a delivery stops when it changes
+  bool delivering_ = false;        // receivers' callbacks are running: receivers_ stays as it is
+  bool receivers_stale_ = false;  // a device attached during the delivery
   std::vector<std::uint64_t> received_;  // per device, receptions before the lists were last built
   std::vector<FrameHandler> observers_;
   std::uint64_t frames_ = 0;

@@ -72,12 +72,20 @@ class TransmitQueue {
   /// the frame the queue let go of unsent (dropped or replaced), 0 when there is none.
   Push push(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user) {
     // Inline, the common case: no waiting frame to overwrite, and room.
-    if (config_.order != QueueOrder::overwrite && !full()) [[likely]] {
+    if (takes_directly()) [[likely]] {
       if (removed_user != nullptr) *removed_user = 0;
-      store(frame, queued, arbitration_key(frame), user);
+      push_directly(frame, queued, user);
       return Push::queued;
     }
     return push_rare(frame, queued, user, dropped, removed_user);
+  }
+  /// Whether the next push is the common case: room, and no frame to overwrite (not in
+  /// overwrite mode). Then push_directly() is push() without its other cases.
+  bool takes_directly() const noexcept { return config_.order != QueueOrder::overwrite && !full(); }
+  /// Queues the frame (Push::queued) when takes_directly(); returns where it went in the
+  /// order, 0 = front: behind the front, what the MAC offers has not changed.
+  std::uint32_t push_directly(const CanFrame& frame, TimePoint queued, std::uint64_t user = 0) noexcept {
+    return store(frame, queued, arbitration_key(frame), user);
   }
 
   bool empty() const noexcept { return size_ == 0; }
@@ -110,8 +118,8 @@ class TransmitQueue {
     return ring_[k >= config_.capacity ? k - config_.capacity : k];
   }
   Push push_rare(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user);
-  // Takes a free slot for the frame and puts it in its place in the order.
-  void store(const CanFrame& frame, TimePoint queued, ArbitrationKey key, std::uint64_t user) noexcept {
+  // Takes a free slot for the frame and puts it in its place in the order (returned).
+  std::uint32_t store(const CanFrame& frame, TimePoint queued, ArbitrationKey key, std::uint64_t user) noexcept {
     const std::uint32_t slot = free_.back();
     free_.pop_back();
     QueuedFrame& q = slots_[slot];  // field by field: no temporary of the whole slot
@@ -123,9 +131,9 @@ class TransmitQueue {
     q.joined = 0;
     q.candidate = false;
     q.user = user;
-    insert(slot);
+    return insert(slot);
   }
-  void insert(std::uint32_t slot) noexcept {
+  std::uint32_t insert(std::uint32_t slot) noexcept {
     // From the back: a new frame usually goes behind every waiting one (one comparison).
     std::uint32_t i = size_;
     while (i > 0 && before(slot, at(i - 1))) {
@@ -134,6 +142,7 @@ class TransmitQueue {
     }
     at(i) = slot;
     ++size_;
+    return i;
   }
   void erase_at(std::uint32_t position) noexcept;
   void release(std::uint32_t slot) noexcept;
