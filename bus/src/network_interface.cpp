@@ -75,7 +75,13 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
   return result;
 }
 
-TransmitQueue::Push NetworkInterface::enqueue_valid(const CanFrame& frame) { return enqueue(frame); }
+TransmitQueue::Push NetworkInterface::enqueue_valid(const CanFrame& frame, ArbitrationKey key) {
+  if (queue_.takes_directly()) [[likely]] {
+    if (queue_.push_directly(frame, key, bus_->kernel().now()) == 0) bus_->queue_changed(*this);
+    return TransmitQueue::Push::queued;
+  }
+  return enqueue(frame);
+}
 
 TransmitQueue::Push NetworkInterface::add(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
   if (options_.layer != Layer::protocol) throw_wrong_layer(*bus_, name_, options_.layer, "add()");

@@ -85,10 +85,7 @@ CanFrame PeriodicMessage::frame(std::uint64_t instance) const noexcept {
   if (payload == Payload::pattern) {
     std::memcpy(f.data.data(), pattern.data(), length);
   } else {
-    // The counter cut to the length, then all eight bytes in one store (the rest are zeros).
-    std::uint64_t counter = length >= 8 ? instance : instance & ((std::uint64_t{1} << (8 * length)) - 1);
-    if constexpr (std::endian::native == std::endian::big) counter = __builtin_bswap64(counter);
-    std::memcpy(f.data.data(), &counter, sizeof counter);
+    detail::write_counter(f, instance & detail::counter_mask(length));
   }
   return f;
 }
@@ -114,7 +111,14 @@ std::optional<std::string> validate(const TrafficNodeConfig& node, bool bus_allo
 TrafficGenerator::TrafficGenerator(TrafficNodeConfig config, bool bus_allows_fd) : config_(std::move(config)) {
   if (auto why = validate(config_, bus_allows_fd))
     throw Error(errc::bad_value, fmt::format("traffic node '{}': {}", config_.name, *why));
-  instance_.assign(config_.messages.size(), 0);
+  for (const PeriodicMessage& m : config_.messages) {
+    Outgoing o;
+    o.frame = m.frame(0);
+    o.key = arbitration_key(o.frame);
+    o.counts = m.payload == PeriodicMessage::Payload::counter;
+    o.counter_mask = detail::counter_mask(o.frame.length());
+    outgoing_.push_back(o);
+  }
   heap_.reserve(config_.messages.size());
 }
 
@@ -234,7 +238,7 @@ void TrafficGenerator::on_release() {
   while (!heap_.empty() && heap_.front().time == now) {
     const Release r = heap_.front();
     release(r.message);
-    replace_earliest(next_release(r.message, instance_[r.message]));
+    replace_earliest(next_release(r.message, outgoing_[r.message].instance));
   }
   schedule_release(heap_.front().time);
 }

@@ -73,6 +73,55 @@ TEST(TrafficGenerator, ReleasesAtOffsetPlusMultiplesOfThePeriodWithJitterInItsWi
   EXPECT_EQ(b.frame(7).length(), 2);
 }
 
+// A counter payload shorter than the counter keeps its low bytes, and the frame on the bus
+// is PeriodicMessage::frame() of its instance, to the last data byte (the ones past the
+// length zero), through every wrap of the counter.
+TEST(TrafficGenerator, ACounterPayloadWrapsWithinItsLength) {
+  Kernel k;
+  CanBus can{BusConfig{}};
+  can.bind(k);
+  testing::Recorder l;
+  can.attach("l", l.options());
+  TrafficNodeConfig node;
+  node.name = "gen";
+  PeriodicMessage m;
+  m.id = CanId::standard(0x321);
+  m.period = 1ms;
+  m.dlc = 1;
+  m.payload = PeriodicMessage::Payload::counter;
+  PeriodicMessage pattern;  // in between: another message's frame leaves this one's alone
+  pattern.id = CanId::standard(0x322);
+  pattern.period = 3ms;
+  pattern.dlc = 3;
+  pattern.pattern = {1, 2, 3, 4};
+  node.messages = {m, pattern};
+  TrafficGenerator gen(node, false);
+  gen.attach(can);
+  struct Frames {
+    std::vector<CanFrame> of_id;
+    std::vector<CanFrame> pattern;
+    void on(const Transmission& t) { (t.frame.id.value == 0x321 ? of_id : pattern).push_back(t.frame); }
+  } seen;
+  can.add_observer(FrameHandler::member<&Frames::on>(&seen));
+  gen.start(k, OwnerId{}, nullptr);
+  k.run_until(TimePoint{600ms - Duration{1}});
+  ASSERT_EQ(seen.of_id.size(), 600u);
+  for (std::uint64_t j = 0; j < seen.of_id.size(); ++j) {
+    const CanFrame& f = seen.of_id[j];
+    ASSERT_EQ(f.length(), 1);
+    ASSERT_EQ(f.data[0], j % 256) << "instance " << j;
+    for (std::size_t b = 1; b < f.data.size(); ++b) ASSERT_EQ(f.data[b], 0) << "instance " << j << " byte " << b;
+    ASSERT_TRUE(f == m.frame(j)) << "instance " << j;
+  }
+  ASSERT_EQ(seen.pattern.size(), 200u);
+  for (const CanFrame& f : seen.pattern) {
+    ASSERT_EQ(f.length(), 3);
+    EXPECT_EQ(f.data[0], 1);
+    EXPECT_EQ(f.data[2], 3);
+    EXPECT_EQ(f.data[3], 0);  // past the length: the pattern's fourth byte is not sent
+  }
+}
+
 TEST(TrafficGenerator, SameInstantReleasesAreOneEventInMessageOrder) {
   Kernel k;
   CanBus can{BusConfig{}};

@@ -118,8 +118,9 @@ class NetworkInterface {
   NetworkInterface(CanBus& bus, std::string name, NodeIndex index, DeviceOptions options);
   bool accepts(CanId id) const noexcept;
   TransmitQueue::Push enqueue(const CanFrame& frame, std::uint64_t user = 0, std::uint64_t* removed_user = nullptr);
-  /// add() without its checks, for a protocol-layer device's frame known to be valid here.
-  TransmitQueue::Push enqueue_valid(const CanFrame& frame);
+  /// add() without its checks, for a protocol-layer device's frame known to be valid here;
+  /// `key` is its arbitration_key().
+  TransmitQueue::Push enqueue_valid(const CanFrame& frame, ArbitrationKey key);
 
   CanBus* bus_;
   std::string name_;

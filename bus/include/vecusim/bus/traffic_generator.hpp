@@ -25,8 +25,10 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <string>
@@ -71,6 +73,17 @@ struct TrafficNodeConfig {
 std::optional<std::string> validate(const TrafficNodeConfig& node, bool bus_allows_fd);
 
 namespace detail {
+
+/// The bits of an instance counter that a payload of `length` bytes holds.
+constexpr std::uint64_t counter_mask(std::size_t length) noexcept {
+  return length >= 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * length)) - 1;
+}
+/// A counter payload: `counter` (already cut to the length) as 64-bit little endian in the
+/// first eight bytes, in one store; the bytes past the frame's length stay zero.
+inline void write_counter(CanFrame& frame, std::uint64_t counter) noexcept {
+  if constexpr (std::endian::native == std::endian::big) counter = __builtin_bswap64(counter);
+  std::memcpy(frame.data.data(), &counter, sizeof counter);
+}
 
 /// Releases that repeat, as one cycle of them: a slot per instant, in time order, each a
 /// range of entries (which message of which node), replayed from `begin` every `length`.
@@ -119,7 +132,10 @@ class TrafficGenerator {
   // own at or after it.
   void hand_over_at(std::int64_t time) noexcept { handover_ = time; }
   void release(std::uint32_t message) {
-    nic_->enqueue_valid(config_.messages[message].frame(instance_[message]++));
+    Outgoing& o = outgoing_[message];
+    if (o.counts) o.set_instance();
+    ++o.instance;
+    nic_->enqueue_valid(o.frame, o.key);
     ++released_;
   }
   bool repeats() const noexcept { return config_.round_frames == 0 && !cycle_.empty(); }
@@ -146,7 +162,17 @@ class TrafficGenerator {
   Kernel* kernel_ = nullptr;
   OwnerId owner_;
   RandomStream* jitter_ = nullptr;
-  std::vector<std::uint64_t> instance_;  // per message: the next instance number
+  // A message as it goes into the queue: its frame and arbitration key, worked out once; per
+  // instance only a counter payload changes (written into `frame` before it is queued).
+  struct Outgoing {
+    CanFrame frame;  // instance 0's: a counter's bytes past the frame's length stay zero
+    ArbitrationKey key;
+    std::uint64_t counter_mask = 0;  // the counter's bits that fit the frame
+    bool counts = false;             // Payload::counter
+    std::uint64_t instance = 0;      // the next instance number
+    void set_instance() noexcept { detail::write_counter(frame, instance & counter_mask); }
+  };
+  std::vector<Outgoing> outgoing_;  // per message
   std::vector<Release> heap_;            // min-heap on (time, message)
   // The replayed hyperperiod (empty: heap only), from the largest offset on.
   detail::ReleaseCycle cycle_;

@@ -87,6 +87,11 @@ class TransmitQueue {
   std::uint32_t push_directly(const CanFrame& frame, TimePoint queued, std::uint64_t user = 0) noexcept {
     return store(frame, queued, arbitration_key(frame), user);
   }
+  /// The same with the frame's arbitration_key() worked out by the caller (a frame sent
+  /// again and again).
+  std::uint32_t push_directly(const CanFrame& frame, ArbitrationKey key, TimePoint queued) noexcept {
+    return store(frame, queued, key, 0);
+  }
 
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
