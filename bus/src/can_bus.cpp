@@ -109,12 +109,17 @@ QueuedFrame* CanBus::best_frame(NetworkInterface& d) noexcept {
   return d.queue_.empty() ? nullptr : &d.queue_.front();
 }
 
-void CanBus::offer(NetworkInterface& d, QueuedFrame* frame) noexcept {
+[[gnu::always_inline]] inline void CanBus::offer(NetworkInterface& d, QueuedFrame* frame, bool winner) noexcept {
   d.candidate_ = frame;
   if (frame != nullptr) {
     frame->candidate = true;
     frame->joined = arbitrations_;
-    candidates_.set(d.index_.value, frame->key.value);
+    if (winner)
+      candidates_.set_top(frame->key.value);
+    else
+      candidates_.set(d.index_.value, frame->key.value);
+  } else if (winner) {
+    candidates_.remove_top();
   } else {
     candidates_.remove(d.index_.value);
   }
@@ -200,7 +205,7 @@ bool CanBus::take_winner(Transmission& out) {
   } else {
     d.queue_.pop_front();
   }
-  offer(d, best_frame(d));  // the winner is gone: whatever comes next is a new candidate
+  offer(d, best_frame(d), true);  // the winner is gone: whatever comes next is a new candidate
   // The common case without the dispatch of frame_bits() (same functions behind it).
   out.bits = exact_classical_ != nullptr && !out.frame.fd ? (*exact_classical_)(out.frame)
                                                           : frame_bits(out.frame, config_.stuffing);

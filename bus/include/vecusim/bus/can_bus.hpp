@@ -220,7 +220,8 @@ class CanBus {
   void queue_changed(NetworkInterface& device);
   void wants_fetch(NetworkInterface& device);
   static QueuedFrame* best_frame(NetworkInterface& device) noexcept;
-  void offer(NetworkInterface& device, QueuedFrame* frame) noexcept;
+  // `winner`: the device is the one that just won (its entry is the arbitration's top).
+  void offer(NetworkInterface& device, QueuedFrame* frame, bool winner = false) noexcept;
   void refresh_candidate(NetworkInterface& device) noexcept;
   void schedule_arbitration();
   void on_arbitration();

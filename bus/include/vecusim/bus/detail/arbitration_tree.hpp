@@ -39,6 +39,14 @@ class ArbitrationTree {
   /// Enters the node with `key` or changes its key. `key` must fit 40 bits.
   void set(std::uint32_t node, std::uint64_t key) noexcept { update(node, (key << node_bits) | node); }
   void remove(std::uint32_t node) noexcept { update(node, none); }
+  /// set() and remove() for the winner, top(): every entry on its path holds it, so the
+  /// path changes all the way up and the walk needs no test for where it could stop.
+  /// Only when not empty.
+  void set_top(std::uint64_t key) noexcept {
+    const std::uint32_t node = top();
+    replace_path(node, (key << node_bits) | node);
+  }
+  void remove_top() noexcept { replace_path(top(), none); }
 
  private:
   static constexpr int node_bits = 24;
@@ -56,6 +64,15 @@ class ArbitrationTree {
       std::uint64_t& parent = tree_[i >> 1];
       if (parent == value) return;  // the ancestors do not change either
       parent = value;
+    }
+  }
+
+  void replace_path(std::uint32_t node, std::uint64_t value) noexcept {
+    std::size_t i = leaves_ + node;
+    tree_[i] = value;
+    for (; i > 1; i >>= 1) {
+      value = std::min(value, tree_[i ^ 1]);
+      tree_[i >> 1] = value;
     }
   }
 
