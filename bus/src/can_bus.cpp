@@ -130,6 +130,10 @@ void CanBus::refresh_candidate(NetworkInterface& d) noexcept {
   // The same frame is still offered (a frame was queued behind it): nothing to do. A slot
   // that was freed and reused does not hold the same frame: its `candidate` flag was cleared.
   if (front == d.candidate_ && (front == nullptr || front->candidate)) return;
+  replace_candidate(d, front);
+}
+
+[[gnu::always_inline]] inline void CanBus::replace_candidate(NetworkInterface& d, QueuedFrame* front) noexcept {
   QueuedFrame* old = d.candidate_;
   // A frame pushed back by a better one keeps the arbitrations it took part in.
   if (old != nullptr && old != front && old->candidate && old->ticket != 0) {
@@ -141,6 +145,11 @@ void CanBus::refresh_candidate(NetworkInterface& d) noexcept {
 
 void CanBus::queue_changed(NetworkInterface& d) {
   refresh_candidate(d);
+  if (!busy_ && !arbitration_scheduled_) schedule_arbitration();
+}
+
+void CanBus::queued_at_front(NetworkInterface& d) {
+  replace_candidate(d, &d.queue_.front());
   if (!busy_ && !arbitration_scheduled_) schedule_arbitration();
 }
 

@@ -140,8 +140,15 @@ struct MapCounters {
 
 template <class Counters, std::size_t... N>
 constexpr ClassicalCounters counters(std::index_sequence<N...>) {
-  return {{{Counters::template counter<false, static_cast<int>(N)>...},
-           {Counters::template counter<true, static_cast<int>(N)>...}}};
+  constexpr Counter by_length[2][9] = {{Counters::template counter<false, static_cast<int>(N)>...},
+                                       {Counters::template counter<true, static_cast<int>(N)>...}};
+  ClassicalCounters out{};
+  for (int extended = 0; extended < 2; ++extended)
+    for (int dlc = 0; dlc < 16; ++dlc) {
+      out.by[extended][0][dlc] = by_length[extended][dlc > 8 ? 8 : dlc];
+      out.by[extended][1][dlc] = by_length[extended][0];  // a remote frame sends no data
+    }
+  return out;
 }
 
 template <class Counters>

@@ -18,14 +18,15 @@ enum class StuffWalk {
 bool available(StuffWalk walk) noexcept;
 
 /// One walk's counters, one per format and data length: each a function of its own, so
-/// that every shift and table position in it is a constant.
+/// that every shift and table position in it is a constant. The table is indexed by the
+/// fields as they are (format, remote, DLC), so that choosing the counter takes no test:
+/// the entries of a remote frame or a DLC over 8 are those of the length it sends.
 struct ClassicalCounters {
   using Counter = FrameBits (*)(const CanFrame&) noexcept;
-  Counter by[2][9];  ///< [extended][data length]
+  Counter by[2][2][16];  ///< [extended][remote][dlc]
 
   FrameBits operator()(const CanFrame& f) const noexcept {
-    const unsigned length = f.remote ? 0u : (f.dlc > 8 ? 8u : f.dlc);
-    return by[f.id.extended ? 1 : 0][length](f);
+    return by[f.id.extended ? 1 : 0][f.remote ? 1 : 0][f.dlc & 0x0Fu](f);
   }
 };
 

@@ -60,7 +60,7 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
     if (removed_user != nullptr) *removed_user = 0;
     // Behind the front, the frame the MAC offers is still the same one: only a new front
     // changes the candidate (and the frame before it keeps the arbitrations it was in).
-    if (queue_.push_directly(frame, bus_->kernel().now(), user) == 0) bus_->queue_changed(*this);
+    if (queue_.push_directly(frame, bus_->kernel().now(), user) == 0) bus_->queued_at_front(*this);
     return TransmitQueue::Push::queued;
   }
   CanId dropped;
@@ -77,7 +77,7 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
 
 TransmitQueue::Push NetworkInterface::enqueue_valid(const CanFrame& frame, ArbitrationKey key) {
   if (queue_.takes_directly()) [[likely]] {
-    if (queue_.push_directly(frame, key, bus_->kernel().now()) == 0) bus_->queue_changed(*this);
+    if (queue_.push_directly(frame, key, bus_->kernel().now()) == 0) bus_->queued_at_front(*this);
     return TransmitQueue::Push::queued;
   }
   return enqueue(frame);

@@ -218,11 +218,14 @@ class CanBus {
 
   // MAC bookkeeping and arbitration (can_bus.cpp)
   void queue_changed(NetworkInterface& device);
+  // queue_changed() for a protocol-layer device whose new frame went to the queue's front.
+  void queued_at_front(NetworkInterface& device);
   void wants_fetch(NetworkInterface& device);
   static QueuedFrame* best_frame(NetworkInterface& device) noexcept;
   // `winner`: the device is the one that just won (its entry is the arbitration's top).
   void offer(NetworkInterface& device, QueuedFrame* frame, bool winner = false) noexcept;
   void refresh_candidate(NetworkInterface& device) noexcept;
+  void replace_candidate(NetworkInterface& device, QueuedFrame* front) noexcept;
   void schedule_arbitration();
   void on_arbitration();
   void fetch_from_drivers();
