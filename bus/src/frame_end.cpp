@@ -174,8 +174,11 @@ void CanBus::complete(const Transmission& t) {
     const std::uint32_t sender_end = info.sender_end;
     const std::uint32_t end = info.receivers_begin + info.receivers_count;
     const Delivery delivery(*this);
-    for (std::uint32_t k = begin; k < sender_begin; ++k) call(receivers_[k], t);
-    for (std::uint32_t k = sender_end; k < end; ++k) call(receivers_[k], t);
+    // Nothing moves receivers_ until the delivery is over: the calls are walked by pointer,
+    // not looked up in the vector again after every call.
+    Receiver* const calls = receivers_.data();
+    for (Receiver* r = calls + begin; r != calls + sender_begin; ++r) call(*r, t);
+    for (Receiver* r = calls + sender_end; r != calls + end; ++r) call(*r, t);
   }
   ++sender.sent_;
   if (sender.layer() == Layer::driver) {
