@@ -33,6 +33,11 @@ CanBus::CanBus(BusConfig config)
 
 CanBus::~CanBus() = default;
 
+FrameBits CanBus::bits_of(const CanFrame& frame) const noexcept {
+  // The common case without the dispatch of frame_bits() (same functions behind it).
+  return exact_classical_ != nullptr && !frame.fd ? (*exact_classical_)(frame) : frame_bits(frame, config_.stuffing);
+}
+
 Duration CanBus::duration_of(const FrameBits& bits) const noexcept {
   if (nominal_bit_ns_ != 0 && (bits.data_phase == 0 || data_bit_ns_ != 0))
     return Duration{bits.nominal_phase() * nominal_bit_ns_ + bits.data_phase * data_bit_ns_};
@@ -185,8 +190,7 @@ void CanBus::fetch_from_drivers() {
       if (auto why = validate(frame, config_.fd))
         throw Error(errc::bad_value, fmt::format("bus '{}', device '{}': invalid CAN frame {} from its FrameSource: {}",
                                                name(), d.name(), to_string(frame), *why));
-    d.mailbox_ = QueuedFrame{frame, queued, arbitration_key(frame), ++d.mailbox_.ticket};
-    d.mailbox_.user = user;
+    d.mailbox_ = QueuedFrame{frame, queued, arbitration_key(frame), ++d.mailbox_.ticket, 0, 0, false, user, bits_of(frame)};
     d.mailbox_full_ = true;
     refresh_candidate(d);
   }
@@ -215,9 +219,7 @@ bool CanBus::take_winner(Transmission& out) {
     d.queue_.pop_front();
   }
   offer(d, best_frame(d), true);  // the winner is gone: whatever comes next is a new candidate
-  // The common case without the dispatch of frame_bits() (same functions behind it).
-  out.bits = exact_classical_ != nullptr && !out.frame.fd ? (*exact_classical_)(out.frame)
-                                                          : frame_bits(out.frame, config_.stuffing);
+  out.bits = q.bits;
   return true;
 }
 

@@ -56,15 +56,18 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
 
 // Inlined into each entry point: it is the whole of their common path.
 [[gnu::always_inline]] inline TransmitQueue::Push NetworkInterface::enqueue(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
+  // The frame's length on the wire now, while frames are queued, rather than when it wins:
+  // there it would hold up the end of the frame and everything that waits for it.
+  const FrameBits bits = bus_->bits_of(frame);
   if (queue_.takes_directly()) [[likely]] {
     if (removed_user != nullptr) *removed_user = 0;
     // Behind the front, the frame the MAC offers is still the same one: only a new front
     // changes the candidate (and the frame before it keeps the arbitrations it was in).
-    if (queue_.push_directly(frame, bus_->kernel().now(), user) == 0) bus_->queued_at_front(*this);
+    if (queue_.push_directly(frame, bus_->kernel().now(), user, bits) == 0) bus_->queued_at_front(*this);
     return TransmitQueue::Push::queued;
   }
   CanId dropped;
-  const auto result = queue_.push(frame, bus_->kernel().now(), user, &dropped, removed_user);
+  const auto result = queue_.push(frame, bus_->kernel().now(), user, &dropped, removed_user, bits);
   if (result != TransmitQueue::Push::queued) [[unlikely]] {
     if (result == TransmitQueue::Push::dropped_newest || result == TransmitQueue::Push::dropped_oldest)
       bus_->count_drop(dropped);
@@ -77,7 +80,7 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
 
 TransmitQueue::Push NetworkInterface::enqueue_valid(const CanFrame& frame, ArbitrationKey key) {
   if (queue_.takes_directly()) [[likely]] {
-    if (queue_.push_directly(frame, key, bus_->kernel().now()) == 0) bus_->queued_at_front(*this);
+    if (queue_.push_directly(frame, key, bus_->kernel().now(), bus_->bits_of(frame)) == 0) bus_->queued_at_front(*this);
     return TransmitQueue::Push::queued;
   }
   return enqueue(frame);

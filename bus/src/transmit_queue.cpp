@@ -34,7 +34,7 @@ TransmitQueue::Push TransmitQueue::push(const CanFrame& frame, TimePoint queued,
 
 // What push() does not do inline: overwrite mode's search, and a full queue.
 TransmitQueue::Push TransmitQueue::push_rare(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped,
-                                             std::uint64_t* removed_user) {
+                                             std::uint64_t* removed_user, FrameBits bits) {
   if (removed_user != nullptr) *removed_user = 0;
   const ArbitrationKey key = arbitration_key(frame);
   if (config_.order == QueueOrder::overwrite) {
@@ -45,6 +45,7 @@ TransmitQueue::Push TransmitQueue::push_rare(const CanFrame& frame, TimePoint qu
         q.frame = frame;
         q.queued = queued;
         q.user = user;
+        q.bits = bits;
         q.attempts = 0;
         q.candidate = false;  // a new frame: the MAC starts counting its attempts again
         ++overwritten_;
@@ -79,7 +80,7 @@ TransmitQueue::Push TransmitQueue::push_rare(const CanFrame& frame, TimePoint qu
       }
     }
   }
-  store(frame, queued, key, user);
+  store(frame, queued, key, user, bits);
   return result;
 }
 

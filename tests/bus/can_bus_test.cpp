@@ -113,6 +113,29 @@ TEST_F(ThreeNodes, ADeviceAttachingDuringADeliveryJoinsAfterThatFrame) {
   EXPECT_EQ(na->frames_received(), 0u);
 }
 
+// A frame's length on the wire is that of what is sent: a payload that replaces a waiting
+// one in overwrite mode takes the time of its own bits, not of the bits it replaced.
+TEST_F(ThreeNodes, AnOverwrittenFrameTakesTheTimeOfItsNewPayload) {
+  Recorder w;
+  DeviceOptions o = w.options();
+  o.queue.order = QueueOrder::overwrite;
+  NetworkInterface& nw = bus.attach("w", o);
+  const std::uint8_t zeros[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  const std::uint8_t alternating[8] = {0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55};
+  const CanFrame first = CanFrame::make(CanId::standard(0x100), zeros);
+  const CanFrame second = CanFrame::make(CanId::standard(0x100), alternating);
+  ASSERT_NE(frame_bits(first).total, frame_bits(second).total);  // else the test shows nothing
+  na->add(frame8(0x050));  // keeps the bus busy while 0x100 waits
+  nw.add(first);
+  std::function<void()> replace = [&] { EXPECT_EQ(nw.add(second), TransmitQueue::Push::replaced); };
+  at(kernel, TimePoint{100us}, Phase::ecu, replace);
+  kernel.run_until(TimePoint{1s});
+  ASSERT_EQ(listener.received_ids(), (std::vector<std::uint32_t>{0x050, 0x100}));
+  EXPECT_EQ(listener.received[1].first_byte, 0x55);
+  EXPECT_EQ(listener.received[1].end - listener.received[1].start, duration_of(second));
+  EXPECT_EQ(bus.busy_time(), duration_of(frame8(0x050)) + duration_of(second));
+}
+
 TEST_F(ThreeNodes, FrameQueuedWhileTheBusIsBusyWaitsForTheEndOfIntermission) {
   // 0x000 with 8 zero bytes: 127 bits = 254 us at 500 kbit/s (hand count in the timing tests).
   std::function<void()> first = [&] { nb->add(frame8(0x7FF)); };

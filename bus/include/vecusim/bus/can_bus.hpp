@@ -236,6 +236,7 @@ class CanBus {
   void on_frame_end();
   bool end_frame();   // true if the next frame went on the wire at once
   void run_frames();  // ends the frame on the wire and the ones after it, in place or by event
+  FrameBits bits_of(const CanFrame& frame) const noexcept;  // with the bus's stuffing mode
   Duration duration_of(const FrameBits& bits) const noexcept;
 
   // The end of a frame: statistics, trace, observers, receivers, sender (frame_end.cpp)

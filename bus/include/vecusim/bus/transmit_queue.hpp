@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "vecusim/bus/arbitration.hpp"
+#include "vecusim/bus/bit_timing.hpp"
 #include "vecusim/bus/can_frame.hpp"
 #include "vecusim/time.hpp"
 
@@ -47,6 +48,9 @@ struct QueuedFrame {
   std::uint64_t joined = 0;    ///< MAC bookkeeping: arbitration count when it became the candidate
   bool candidate = false;      ///< MAC bookkeeping: it is the frame the MAC offers
   std::uint64_t user = 0;      ///< the sender's tag of the frame (NetworkInterface::add)
+  /// Its bits on the wire, worked out by the bus when the frame is queued (as given to
+  /// push(); zero for a queue used on its own): when the frame wins, its length is known.
+  FrameBits bits;
 };
 
 class TransmitQueue {
@@ -70,27 +74,29 @@ class TransmitQueue {
   Push push(const CanFrame& frame, TimePoint queued, CanId* dropped = nullptr);
   /// The same, for a frame with the sender's tag `user`; `removed_user` receives the tag of
   /// the frame the queue let go of unsent (dropped or replaced), 0 when there is none.
-  Push push(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user) {
+  Push push(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user,
+            FrameBits bits = {}) {
     // Inline, the common case: no waiting frame to overwrite, and room.
     if (takes_directly()) [[likely]] {
       if (removed_user != nullptr) *removed_user = 0;
-      push_directly(frame, queued, user);
+      push_directly(frame, queued, user, bits);
       return Push::queued;
     }
-    return push_rare(frame, queued, user, dropped, removed_user);
+    return push_rare(frame, queued, user, dropped, removed_user, bits);
   }
   /// Whether the next push is the common case: room, and no frame to overwrite (not in
   /// overwrite mode). Then push_directly() is push() without its other cases.
   bool takes_directly() const noexcept { return config_.order != QueueOrder::overwrite && !full(); }
   /// Queues the frame (Push::queued) when takes_directly(); returns where it went in the
   /// order, 0 = front: behind the front, what the MAC offers has not changed.
-  std::uint32_t push_directly(const CanFrame& frame, TimePoint queued, std::uint64_t user = 0) noexcept {
-    return store(frame, queued, arbitration_key(frame), user);
+  std::uint32_t push_directly(const CanFrame& frame, TimePoint queued, std::uint64_t user = 0,
+                              FrameBits bits = {}) noexcept {
+    return store(frame, queued, arbitration_key(frame), user, bits);
   }
   /// The same with the frame's arbitration_key() worked out by the caller (a frame sent
   /// again and again).
-  std::uint32_t push_directly(const CanFrame& frame, ArbitrationKey key, TimePoint queued) noexcept {
-    return store(frame, queued, key, 0);
+  std::uint32_t push_directly(const CanFrame& frame, ArbitrationKey key, TimePoint queued, FrameBits bits) noexcept {
+    return store(frame, queued, key, 0, bits);
   }
 
   bool empty() const noexcept { return size_ == 0; }
@@ -122,9 +128,11 @@ class TransmitQueue {
     const std::uint32_t k = head_ + i;
     return ring_[k >= config_.capacity ? k - config_.capacity : k];
   }
-  Push push_rare(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user);
+  Push push_rare(const CanFrame& frame, TimePoint queued, std::uint64_t user, CanId* dropped, std::uint64_t* removed_user,
+                 FrameBits bits);
   // Takes a free slot for the frame and puts it in its place in the order (returned).
-  std::uint32_t store(const CanFrame& frame, TimePoint queued, ArbitrationKey key, std::uint64_t user) noexcept {
+  std::uint32_t store(const CanFrame& frame, TimePoint queued, ArbitrationKey key, std::uint64_t user,
+                      FrameBits bits) noexcept {
     const std::uint32_t slot = free_.back();
     free_.pop_back();
     QueuedFrame& q = slots_[slot];  // field by field: no temporary of the whole slot
@@ -136,6 +144,7 @@ class TransmitQueue {
     q.joined = 0;
     q.candidate = false;
     q.user = user;
+    q.bits = bits;
     return insert(slot);
   }
   std::uint32_t insert(std::uint32_t slot) noexcept {
