@@ -97,10 +97,16 @@ TEST(TrafficGenerator, ACounterPayloadWrapsWithinItsLength) {
   node.messages = {m, pattern};
   TrafficGenerator gen(node, false);
   gen.attach(can);
+  // Each frame takes the time of its own bits (stuffing depends on the counter's bytes).
   struct Frames {
     std::vector<CanFrame> of_id;
     std::vector<CanFrame> pattern;
-    void on(const Transmission& t) { (t.frame.id.value == 0x321 ? of_id : pattern).push_back(t.frame); }
+    std::uint64_t wrong_length = 0;
+    void on(const Transmission& t) {
+      (t.frame.id.value == 0x321 ? of_id : pattern).push_back(t.frame);
+      const FrameBits bits = frame_bits(t.frame);
+      if (!(t.bits == bits) || t.end - t.arbitration_start != frame_duration(bits, {500'000})) ++wrong_length;
+    }
   } seen;
   can.add_observer(FrameHandler::member<&Frames::on>(&seen));
   gen.start(k, OwnerId{}, nullptr);
@@ -113,6 +119,7 @@ TEST(TrafficGenerator, ACounterPayloadWrapsWithinItsLength) {
     for (std::size_t b = 1; b < f.data.size(); ++b) ASSERT_EQ(f.data[b], 0) << "instance " << j << " byte " << b;
     ASSERT_TRUE(f == m.frame(j)) << "instance " << j;
   }
+  EXPECT_EQ(seen.wrong_length, 0u);
   ASSERT_EQ(seen.pattern.size(), 200u);
   for (const CanFrame& f : seen.pattern) {
     ASSERT_EQ(f.length(), 3);
