@@ -211,6 +211,7 @@ bool CanBus::take_winner(Transmission& out) {
   out.attempts = q.attempts + static_cast<std::uint32_t>(arbitrations_ - q.joined);
   out.arbitration_start = kernel_->now();
   out.user = q.user;
+  out.bits = q.bits;
   if (d.layer() == Layer::driver) {
     d.mailbox_full_ = false;
     d.mailbox_.candidate = false;
@@ -219,7 +220,6 @@ bool CanBus::take_winner(Transmission& out) {
     d.queue_.pop_front();
   }
   offer(d, best_frame(d), true);  // the winner is gone: whatever comes next is a new candidate
-  out.bits = q.bits;
   return true;
 }
 
