@@ -201,6 +201,26 @@ TEST(CsvText, IntegersHaveFmtsText) {
 
 // The writer's texts stay within max_number_text characters: what follows them in a row's
 // reserved room is never touched.
+TEST(CsvText, EveryDigitOfAnEightDigitBlockIsRight) {
+  // Digits are made eight at a time; every value below 10^5 and a sweep of the rest of
+  // 0 .. 10^8, alone and as the lower and middle blocks of longer numbers.
+  auto text = [](std::uint64_t v) {
+    char room[max_number_text];
+    return std::string(room, write_number(room, v));
+  };
+  std::vector<std::uint64_t> blocks;
+  for (std::uint64_t v = 0; v < 100'000; ++v) blocks.push_back(v);
+  for (std::uint64_t v = 100'000; v < 100'000'000; v += 997) blocks.push_back(v);
+  blocks.push_back(99'999'999);
+  for (std::uint64_t v : blocks) {
+    ASSERT_EQ(text(v), fmt::format("{}", v));
+    const std::uint64_t two_blocks = std::uint64_t{12'345'678} * 100'000'000 + v;
+    ASSERT_EQ(text(two_blocks), fmt::format("{}", two_blocks));
+    const std::uint64_t twenty_digits = std::uint64_t{1'843} * 10'000'000'000'000'000 + v * 100'000'000 + 99'999'999;
+    ASSERT_EQ(text(twenty_digits), fmt::format("{}", twenty_digits));
+  }
+}
+
 TEST(CsvText, NumbersStayWithinTheirRoom) {
   std::mt19937_64 rng(5);
   std::vector<double> values = {-2.2250738585072014e-308, -0.00012345678901234567, -1.2345678901234567e+300,
