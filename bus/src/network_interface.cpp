@@ -54,6 +54,13 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
                      [&](const AcceptanceFilter& f) { return f.matches(id); });
 }
 
+// Behind the front, the frame the MAC offers is still the same one: only a new front
+// changes the candidate (and the frame before it keeps the arbitrations it was in).
+[[gnu::always_inline]] inline TransmitQueue::Push NetworkInterface::queued_directly(std::uint32_t position) {
+  if (position == 0) bus_->queued_at_front(*this);
+  return TransmitQueue::Push::queued;
+}
+
 // Inlined into each entry point: it is the whole of their common path.
 [[gnu::always_inline]] inline TransmitQueue::Push NetworkInterface::enqueue(const CanFrame& frame, std::uint64_t user, std::uint64_t* removed_user) {
   // The frame's length on the wire now, while frames are queued, rather than when it wins:
@@ -61,10 +68,7 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
   const FrameBits bits = bus_->bits_of(frame);
   if (queue_.takes_directly()) [[likely]] {
     if (removed_user != nullptr) *removed_user = 0;
-    // Behind the front, the frame the MAC offers is still the same one: only a new front
-    // changes the candidate (and the frame before it keeps the arbitrations it was in).
-    if (queue_.push_directly(frame, bus_->kernel().now(), user, bits) == 0) bus_->queued_at_front(*this);
-    return TransmitQueue::Push::queued;
+    return queued_directly(queue_.push_directly(frame, bus_->kernel().now(), user, bits));
   }
   CanId dropped;
   const auto result = queue_.push(frame, bus_->kernel().now(), user, &dropped, removed_user, bits);
@@ -79,10 +83,8 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
 }
 
 TransmitQueue::Push NetworkInterface::enqueue_valid(const CanFrame& frame, ArbitrationKey key) {
-  if (queue_.takes_directly()) [[likely]] {
-    if (queue_.push_directly(frame, key, bus_->kernel().now(), bus_->bits_of(frame)) == 0) bus_->queued_at_front(*this);
-    return TransmitQueue::Push::queued;
-  }
+  if (queue_.takes_directly()) [[likely]]
+    return queued_directly(queue_.push_directly(frame, key, bus_->kernel().now(), bus_->bits_of(frame)));
   return enqueue(frame);
 }
 

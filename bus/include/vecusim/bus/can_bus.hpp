@@ -121,6 +121,8 @@ class NetworkInterface {
   /// add() without its checks, for a protocol-layer device's frame known to be valid here;
   /// `key` is its arbitration_key().
   TransmitQueue::Push enqueue_valid(const CanFrame& frame, ArbitrationKey key);
+  /// What a push straight into the queue at `position` means for the MAC.
+  TransmitQueue::Push queued_directly(std::uint32_t position);
 
   CanBus* bus_;
   std::string name_;
