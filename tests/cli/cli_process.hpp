@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "../support/process_dirs.hpp"
+
 namespace vecusim::test {
 
 struct ProcessResult {
@@ -40,11 +42,6 @@ inline std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-inline std::filesystem::path fresh_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("vecusim-test-" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+inline std::filesystem::path fresh_dir(const std::string& name) { return fresh_test_dir("vecusim-test", name); }
 
 }  // namespace vecusim::test
