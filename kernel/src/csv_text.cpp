@@ -71,7 +71,33 @@ int digit_count(std::uint64_t v) noexcept {
 
 // The decimal digits of `v` at `out`; returns the end.
 char* write_digits(char* out, std::uint64_t v) noexcept {
+  // Numbers below 100 (a DLC, a lane, attempts, the seconds of most runs) without the
+  // count of their digits and the loop.
+  if (v < 10) {
+    *out = static_cast<char>('0' + v);
+    return out + 1;
+  }
+  if (v < 100) {
+    std::memcpy(out, &digit_pairs[2 * v], 2);
+    return out + 2;
+  }
   return write_digits(out, v, digit_count(v));
+}
+
+// '0' in each byte of a word.
+constexpr std::uint64_t all_zero_digits = 0x3030'3030'3030'3030;
+
+// The eight decimal digits of v < 10^8, leading zeros included, as the bytes of one word in
+// text order (the first digit in the lowest byte). The lanes of the word are split in
+// place, 4 + 4 digits in 32-bit lanes, 2 + 2 in 16-bit lanes, then single digits in bytes,
+// each split one multiply and shift that divides every lane at once (exact in these
+// ranges: x * 10486 >> 20 = x / 100 for x < 10^4, x * 103 >> 10 = x / 10 for x < 100).
+std::uint64_t eight_digits(std::uint32_t v) noexcept {
+  const std::uint64_t fours = v / 10'000 | std::uint64_t{v % 10'000} << 32;
+  const std::uint64_t hundreds = (fours * 10'486 >> 20) & 0x0000'007F'0000'007F;
+  const std::uint64_t twos = hundreds | (fours - 100 * hundreds) << 16;
+  const std::uint64_t tens = (twos * 103 >> 10) & 0x000F'000F'000F'000F;
+  return (tens | (twos - 10 * tens) << 8) | all_zero_digits;
 }
 
 }  // namespace
@@ -164,26 +190,17 @@ char* write_seconds(char* out, Duration d) noexcept {
   char* p = out;
   if (ns < 0) *p++ = '-';
   p = write_digits(p, magnitude / 1'000'000'000);
-  std::uint64_t rest = magnitude % 1'000'000'000;
-  if (rest != 0) {
-    // The decimals without trailing zeros; simulated times are mostly whole milli- or
-    // microseconds, so those are tried first.
-    int count = 9;
-    if (rest % 1'000'000 == 0) {
-      rest /= 1'000'000;
-      count = 3;
-    } else if (rest % 1'000 == 0) {
-      rest /= 1'000;
-      count = 6;
-    }
-    while (rest % 10 == 0) {
-      rest /= 10;
-      --count;
-    }
-    *p++ = '.';
-    p = write_digits(p, rest, count);
-  }
-  return p;
+  const std::uint64_t rest = magnitude % 1'000'000'000;
+  if (rest == 0) return p;
+  // The point, the first decimal, then the other eight in one word; its trailing zeros
+  // are its highest bytes that hold '0', counted without a loop.
+  const std::uint64_t eight = eight_digits(static_cast<std::uint32_t>(rest % 100'000'000));
+  p[0] = '.';
+  p[1] = static_cast<char>('0' + rest / 100'000'000);
+  std::memcpy(p + 2, &eight, 8);
+  const std::uint64_t nonzero = eight ^ all_zero_digits;  // a zero byte for every '0'
+  if (nonzero == 0) return p + 2;                           // one decimal
+  return p + 10 - std::countl_zero(nonzero) / 8;
 }
 
 }  // namespace vecusim

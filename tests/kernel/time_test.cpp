@@ -269,6 +269,32 @@ TEST(TimeFormat, SecondsHaveEveryDecimalThatIsNotATrailingZero) {
   EXPECT_EQ(text_of(Duration{std::numeric_limits<std::int64_t>::min()}), "-9223372036.854775808");
 }
 
+TEST(TimeFormat, SecondsOfAnyNanosecondCountAreItsDecimalsWithoutTrailingZeros) {
+  // The text built another way: all nine decimals, then the zeros (and a bare point) cut.
+  auto expected = [](std::int64_t ns) {
+    const std::uint64_t magnitude = ns < 0 ? 0 - static_cast<std::uint64_t>(ns) : static_cast<std::uint64_t>(ns);
+    std::string text = fmt::format("{}{}.{:09}", ns < 0 ? "-" : "", magnitude / 1'000'000'000, magnitude % 1'000'000'000);
+    while (text.back() == '0') text.pop_back();
+    if (text.back() == '.') text.pop_back();
+    return text;
+  };
+  std::mt19937_64 rng(23);
+  std::vector<std::int64_t> values;
+  for (int i = 0; i < 20'000; ++i) {
+    // Every count of trailing zeros: a random count of nanoseconds rounded to 10^k.
+    const auto scale = static_cast<std::int64_t>(std::pow(10, static_cast<int>(rng() % 11)));
+    const auto v = static_cast<std::int64_t>(rng() >> (1 + rng() % 63)) / scale * scale;
+    values.push_back(v);
+    values.push_back(-v);
+  }
+  for (std::int64_t d = 1; d <= 9; ++d)
+    for (std::int64_t k = 1; k <= 100'000'000; k *= 10) values.push_back(d * k);
+  for (std::int64_t ns : values) {
+    char room[max_number_text];
+    ASSERT_EQ(std::string(room, write_seconds(room, Duration{ns})), expected(ns)) << ns;
+  }
+}
+
 TEST(TimeConvert, SecondsAtTheEdges) {
   EXPECT_EQ(from_seconds(0.001), 1ms);
   EXPECT_EQ(from_seconds(1e-9), 1ns);
