@@ -1,5 +1,6 @@
 #include "run_scenario.hpp"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 
@@ -13,6 +14,10 @@
 
 namespace vecusim::cli {
 namespace {
+
+// Every file a run may write besides summary.json and report.html.
+constexpr std::array<std::string_view, 5> run_files_but_report = {"signals.csv", "can_frames.csv", "can.log",
+                                                                  "can.asc", "can.blf"};
 
 using WallClock = std::chrono::steady_clock;
 
@@ -120,6 +125,9 @@ RunOutcome run_scenario(const RunRequest& request) {
     }
   }
   results.write_now("summary.json", summary.dump(2) + "\n");
+  // An earlier run's signals or frames left beside this run's summary would be drawn in its
+  // report as this run's.
+  results.remove_unwritten(run_files_but_report);
   if (settings.report) {
     try {
       report::RunReportOptions options;
@@ -130,6 +138,7 @@ RunOutcome run_scenario(const RunRequest& request) {
       outcome.summary_text += fmt::format("report.html not written: {}\n", e.what());
     }
   }
+  results.remove_unwritten(std::array<std::string_view, 1>{"report.html"});
 
   std::string& text = outcome.summary_text;
   text += fmt::format("{:<16} {}\n", "scenario", settings.name);

@@ -1,5 +1,7 @@
 #include "vecusim/results.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "vecusim/error.hpp"
@@ -31,6 +33,7 @@ std::ofstream& ResultFiles::open(std::string_view name) {
 }
 
 void ResultFiles::write_now(std::string_view name, std::string_view content) {
+  written_.emplace_back(name);
   const auto temp = dir_ / fmt::format(".{}.partial", name);
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
@@ -53,6 +56,17 @@ void ResultFiles::commit() {
     std::error_code ec;
     std::filesystem::rename(f.temp, dir_ / f.name, ec);
     if (ec) throw Error(errc::io_failed, fmt::format("cannot rename '{}': {}", f.temp.string(), ec.message()));
+  }
+}
+
+void ResultFiles::remove_unwritten(std::span<const std::string_view> names) {
+  for (std::string_view name : names) {
+    const bool ours = std::any_of(files_.begin(), files_.end(), [&](const File& f) { return f.name == name; }) ||
+                      std::find(written_.begin(), written_.end(), name) != written_.end();
+    if (ours) continue;
+    std::error_code ec;
+    std::filesystem::remove(dir_ / name, ec);
+    if (ec) throw Error(errc::io_failed, fmt::format("cannot remove '{}' of an earlier run: {}", (dir_ / name).string(), ec.message()));
   }
 }
 

@@ -92,6 +92,32 @@ TEST(Cli, StopTimeAndOverrides) {
   EXPECT_EQ(csv, "time_s,stimulus.y,first.y,second.y\n0,0,0,0\n0.001,0,0,0\n0.002,0,0,0\n0.003,0,0,0\n");
 }
 
+TEST(Cli, ARunLeavesNoFileOfAnEarlierRunThatItDoesNotWriteItself) {
+  const auto dir = fresh_dir("rerun");
+  ASSERT_EQ(vecusim("run " + chain + " -q --out " + dir.string()).exit_code, 0);
+  ASSERT_TRUE(std::filesystem::exists(dir / "signals.csv"));
+  ASSERT_NE(read_file(dir / "report.html").find("first.y"), std::string::npos);  // drawn
+  std::ofstream(dir / "notes.txt") << "kept";
+  std::ofstream(dir / "can.log") << "(0.000000) can0 123#00\n";  // as if an earlier run had traced a bus
+
+  // The same folder, no signals this time: the report must not draw the earlier run's.
+  auto r = vecusim("run " + chain + " -q --set simulation.outputs.signals_csv=false --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "signals.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "can.log"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "report.html"));
+  EXPECT_EQ(read_file(dir / "report.html").find("first.y"), std::string::npos);
+  EXPECT_EQ(read_file(dir / "notes.txt"), "kept");
+
+  // Without a report, the earlier report goes too.
+  r = vecusim("run " + chain + " -q --set simulation.outputs.report=false --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "signals.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.html"));
+  EXPECT_EQ(read_file(dir / "notes.txt"), "kept");
+}
+
 TEST(Cli, AFailingComponentFailsTheRunWithContext) {
   const auto dir = fresh_dir("fail");
   std::ofstream(dir / "fail.toml") << R"([simulation]

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +31,11 @@ class ResultFiles {
   /// Closes every open file and gives it its final name; throws io_failed on a write error.
   void commit();
 
+  /// Removes those of `names` that were neither opened nor written here: the files of an
+  /// earlier run in the same folder that this run does not make, which a report or a
+  /// comparison would otherwise take for this run's. Other files in the folder stay.
+  void remove_unwritten(std::span<const std::string_view> names);
+
  private:
   struct File {
     std::string name;
@@ -38,6 +44,7 @@ class ResultFiles {
   };
   std::filesystem::path dir_;
   std::vector<File> files_;
+  std::vector<std::string> written_;  // by write_now()
 };
 
 }  // namespace vecusim
