@@ -33,7 +33,6 @@ std::ofstream& ResultFiles::open(std::string_view name) {
 }
 
 void ResultFiles::write_now(std::string_view name, std::string_view content) {
-  written_.emplace_back(name);
   const auto temp = dir_ / fmt::format(".{}.partial", name);
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
@@ -44,6 +43,7 @@ void ResultFiles::write_now(std::string_view name, std::string_view content) {
   std::error_code ec;
   std::filesystem::rename(temp, dir_ / name, ec);
   if (ec) throw Error(errc::io_failed, fmt::format("cannot rename '{}': {}", temp.string(), ec.message()));
+  written_.emplace_back(name);
 }
 
 void ResultFiles::commit() {
