@@ -16,8 +16,8 @@ namespace vecusim::cli {
 namespace {
 
 // Every file a run may write besides summary.json and report.html.
-constexpr std::array<std::string_view, 5> run_files_but_report = {"signals.csv", "can_frames.csv", "can.log",
-                                                                  "can.asc", "can.blf"};
+constexpr std::array<std::string_view, 6> run_files_but_report = {"signals.csv", "signals.mf4", "can_frames.csv",
+                                                                  "can.log",     "can.asc",     "can.blf"};
 
 using WallClock = std::chrono::steady_clock;
 

@@ -8,6 +8,7 @@ add_library(vecusim_report
   src/csv_table.cpp
   src/html_page.cpp
   src/run_report.cpp
+  src/run_signals.cpp
   src/svg_chart.cpp
 )
 add_library(vecusim::report ALIAS vecusim_report)

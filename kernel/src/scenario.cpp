@@ -262,6 +262,7 @@ SimulationSettings ScenarioBuilder::read_simulation(const Scenario& scenario) {
                      s.system.record.interval % s.system.macro_step == Duration::zero(),
                  "interval", fmt::format("must be a multiple of the macro step ({})", format(s.system.macro_step)));
     s.system.record.enabled = out->get_or<bool>("signals_csv", true);
+    s.system.record.mf4 = out->get_or<bool>("signals_mf4", false);
     s.report = out->get_or<bool>("report", true);
     s.report_signals = out->get_or<std::vector<std::string>>("report_signals", {});
     out->finish();

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "mf4_recorder.hpp"
 #include "sample_recorder.hpp"
 #include "vecusim/config.hpp"
 #include "vecusim/error.hpp"
@@ -135,7 +136,7 @@ void System::initialize(ResultFiles* results) {
   }
   for (const std::string& n : step_sequence()) stepped_.push_back(find(n));
 
-  if (results_ && options_.record.enabled) {
+  if (results_ && (options_.record.enabled || options_.record.mf4)) {
     std::vector<SignalId> columns;
     if (options_.record.signals.empty()) {
       for (const auto& c : signals_.connections())
@@ -150,7 +151,10 @@ void System::initialize(ResultFiles* results) {
         columns.push_back(*id);
       }
     }
-    recorder_ = std::make_unique<SampleRecorder>(signals_, std::move(columns), results_->open("signals.csv"));
+    if (options_.record.enabled)
+      recorder_ = std::make_unique<SampleRecorder>(signals_, columns, results_->open("signals.csv"));
+    if (options_.record.mf4)
+      mf4_recorder_ = std::make_unique<Mf4Recorder>(signals_, std::move(columns), results_->open("signals.mf4"));
   }
 
   // The trace hash takes the outputs' samples (inputs only repeat them) in name order, for
@@ -173,9 +177,12 @@ void System::on_commit() {
   const TimePoint now = kernel_.now();
   signals_.commit();
   kernel_.trace().add_gathered(TraceHash::Tag::samples, now, signals_.all_bits(), sample_order_);
-  if (recorder_) {
+  if (recorder_ || mf4_recorder_) {
     const Duration interval = options_.record.interval == Duration::zero() ? options_.macro_step : options_.record.interval;
-    if (now.time_since_epoch() % interval == Duration::zero()) recorder_->sample(now);
+    if (now.time_since_epoch() % interval == Duration::zero()) {
+      if (recorder_) recorder_->sample(now);
+      if (mf4_recorder_) mf4_recorder_->sample(now);
+    }
   }
   kernel_.schedule_at(now + options_.macro_step, Phase::commit, Callback::member<&System::on_commit>(this));
 }
@@ -196,6 +203,7 @@ void System::finish() noexcept {
   finished_ = true;
   for (std::size_t i = 0; i < components_.size(); ++i) components_[i]->finish(*contexts_[i]);
   if (recorder_) recorder_->flush();
+  if (mf4_recorder_) mf4_recorder_->finish();
 }
 
 void System::report(nlohmann::json& summary) const {

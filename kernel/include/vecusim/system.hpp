@@ -3,8 +3,9 @@
 //
 // At every macro-step boundary t_k = k * macro_step the system schedules
 //   (t_k, Phase::commit): under Jacobi, connections copy outputs to inputs; every signal
-//                         sample goes into the trace hash; the recorder writes a row of
-//                         signals.csv when t_k is on its interval;
+//                         sample goes into the trace hash; the recorders write a row of
+//                         signals.csv and a record of signals.mf4 when t_k is on
+//                         their interval;
 //   (t_k, Phase::step):   every stepped component gets step(t_k, macro_step), in declaration
 //                         order (Jacobi: the order cannot matter) or in the declared
 //                         Gauss-Seidel order.
@@ -27,14 +28,18 @@
 namespace vecusim {
 
 class SampleRecorder;
+class Mf4Recorder;
 
 struct RecordOptions {
-  /// Row interval of signals.csv; zero means every macro step. A multiple of the macro step.
+  /// Row interval of signals.csv and signals.mf4; zero means every macro step. A multiple
+  /// of the macro step.
   Duration interval{0};
   /// Signals to write, by "component.port"; empty means every connected output, by name.
   std::vector<std::string> signals;
   /// Write signals.csv at all.
   bool enabled = true;
+  /// Write signals.mf4 (ASAM MDF 4, the signals' binary values; see vecusim/mf4.hpp).
+  bool mf4 = false;
 };
 
 struct SystemOptions {
@@ -99,6 +104,7 @@ class System {
   std::vector<bool> wants_step_;
   std::vector<Component*> stepped_;
   std::unique_ptr<SampleRecorder> recorder_;
+  std::unique_ptr<Mf4Recorder> mf4_recorder_;
   std::vector<std::uint32_t> sample_order_;   // slots by signal name, for the trace hash
   ResultFiles* results_ = nullptr;
   bool configured_ = false;

@@ -10,28 +10,19 @@
 
 #include "html_page.hpp"
 #include "vecusim/error.hpp"
-#include "vecusim/report/csv_table.hpp"
+#include "vecusim/report/run_signals.hpp"
 #include "vecusim/report/svg_chart.hpp"
 
 namespace vecusim::report {
 namespace {
 
 struct Run {
-  CsvTable table;
-  std::vector<TimePoint> time;
+  SignalTable table;
   double macro_step_s = 0;
 };
 
 Run load_run(const std::filesystem::path& dir) {
-  Run run{read_csv(dir / "signals.csv"), {}, 0};
-  const auto t = run.table.column("time_s");
-  if (!t) throw Error(errc::bad_input_file, fmt::format("{}: error: no time_s column", (dir / "signals.csv").string()));
-  run.time = run.table.times(*t);
-  for (std::size_t i = 1; i < run.time.size(); ++i)
-    if (run.time[i] <= run.time[i - 1])
-      throw Error(errc::bad_input_file, fmt::format("{}:{}: error: time_s {} does not come after {} on the line before",
-                                                    run.table.file.string(), i + 2, run.table.field(i, *t),
-                                                    run.table.field(i - 1, *t)));
+  Run run{read_run_signals(dir), 0};
   std::ifstream summary(dir / "summary.json");
   if (summary) {
     try {
@@ -71,11 +62,12 @@ struct Aligned {
 Aligned align(const Run& a, const Run& b) {
   Aligned out;
   std::size_t i = 0, j = 0;
-  while (i < a.time.size() && j < b.time.size()) {
-    if (a.time[i] < b.time[j]) ++i;
-    else if (b.time[j] < a.time[i]) ++j;
+  const std::vector<TimePoint>&ta = a.table.time, &tb = b.table.time;
+  while (i < ta.size() && j < tb.size()) {
+    if (ta[i] < tb[j]) ++i;
+    else if (tb[j] < ta[i]) ++j;
     else {
-      out.time_s.push_back(to_seconds(a.time[i]));
+      out.time_s.push_back(to_seconds(ta[i]));
       out.rows_a.push_back(i++);
       out.rows_b.push_back(j++);
     }
@@ -83,8 +75,8 @@ Aligned align(const Run& a, const Run& b) {
   return out;
 }
 
-std::vector<double> pick(const CsvTable& t, std::size_t column, const std::vector<std::size_t>& rows) {
-  const std::vector<double> all = t.numbers(column);
+std::vector<double> pick(const SignalTable& t, std::size_t column, const std::vector<std::size_t>& rows) {
+  const std::vector<double>& all = t.columns[column];
   std::vector<double> out;
   out.reserve(rows.size());
   for (std::size_t r : rows) out.push_back(all[r]);
@@ -110,10 +102,9 @@ Comparison compare_runs(const std::filesystem::path& run_a, const std::filesyste
 
   std::vector<std::string> names = options.signals;
   if (names.empty()) {
-    for (const auto& h : a.table.header)
-      if (h != "time_s") (b.table.column(h) ? names : c.only_in_a).push_back(h);
-    for (const auto& h : b.table.header)
-      if (h != "time_s" && !a.table.column(h)) c.only_in_b.push_back(h);
+    for (const auto& h : a.table.names) (b.table.column(h) ? names : c.only_in_a).push_back(h);
+    for (const auto& h : b.table.names)
+      if (!a.table.column(h)) c.only_in_b.push_back(h);
   }
   for (const std::string& name : names) {
     const auto ca = a.table.column(name), cb = b.table.column(name);

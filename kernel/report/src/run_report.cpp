@@ -11,6 +11,7 @@
 #include "html_page.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/report/csv_table.hpp"
+#include "vecusim/report/run_signals.hpp"
 #include "vecusim/report/svg_chart.hpp"
 
 namespace vecusim::report {
@@ -47,25 +48,24 @@ std::string summary_section(const nlohmann::json& s) {
   return html;
 }
 
-std::string signals_section(const std::filesystem::path& file, const RunReportOptions& options) {
-  const CsvTable t = read_csv(file);
-  const auto time_col = t.column("time_s");
-  if (!time_col) throw Error(errc::bad_input_file, fmt::format("{}: error: no time_s column", file.string()));
-  const std::vector<double> time = t.numbers(*time_col);
-  std::vector<std::string> names = options.signals;
-  if (names.empty())
-    for (const auto& h : t.header)
-      if (h != "time_s") names.push_back(h);
+std::string signals_section(const std::filesystem::path& dir, const RunReportOptions& options) {
+  const SignalTable t = read_run_signals(dir);
+  std::vector<double> time;
+  time.reserve(t.row_count());
+  for (TimePoint p : t.time) time.push_back(to_seconds(p));
+  const std::vector<std::string>& names = options.signals.empty() ? t.names : options.signals;
+  const std::string file = t.file.filename().string();
   std::string html = fmt::format("<h2>Signals</h2>\n<p class=\"note\">{} samples from {}.</p>\n", time.size(),
-                                 escape_html(file.filename().string()));
+                                 escape_html(file));
   for (const std::string& name : names) {
     const auto col = t.column(name);
     if (!col) {
-      html += fmt::format("<p class=\"note\">{} is not in signals.csv.</p>\n", escape_html(name));
+      html += fmt::format("<p class=\"note\">{} is not in {}.</p>\n", escape_html(name), escape_html(file));
       continue;
     }
-    Series s{name, time, t.numbers(*col)};
-    html += "<figure>" + line_chart(std::span(&s, 1), {name, "time [s]", "", 760, 200}) + "</figure>\n";
+    Series s{name, time, t.columns[*col]};
+    const std::string& unit = t.units[*col];
+    html += "<figure>" + line_chart(std::span(&s, 1), {name, "time [s]", unit, 760, 200}) + "</figure>\n";
   }
   return html;
 }
@@ -162,7 +162,7 @@ std::string run_report_html(const std::filesystem::path& dir, const RunReportOpt
   const auto summary_file = dir / "summary.json";
   const nlohmann::json summary = std::filesystem::exists(summary_file) ? read_json(summary_file) : nlohmann::json::object();
   std::string body = summary_section(summary);
-  if (std::filesystem::exists(dir / "signals.csv")) body += signals_section(dir / "signals.csv", options);
+  if (run_signals_file(dir)) body += signals_section(dir, options);
   if (std::filesystem::exists(dir / "can_frames.csv")) body += frames_section(dir / "can_frames.csv", summary, options);
   return html_page(fmt::format("vecusim run: {}", summary.value("scenario", dir.filename().string())), body);
 }
