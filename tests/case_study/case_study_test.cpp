@@ -41,9 +41,11 @@ class CaseStudy : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new std::filesystem::path(fresh_dir("case-study"));
     const std::string configs = std::string(VECUSIM_SOURCE_DIR) + "/configs/";
+    // Both signal files: compare reads signals.mf4 when a run has one; the test below
+    // compares again on signals.csv alone.
     for (const char* setup : {"mil", "sil"}) {
       const auto r = vecusim("run " + configs + "recuperation_" + setup + ".toml --out " + (*dir_ / setup).string() +
-                             " --quiet");
+                             " --set simulation.outputs.signals_mf4=true --quiet");
       ASSERT_EQ(r.exit_code, 0) << r.out;
     }
     const auto r = vecusim("compare " + (*dir_ / "mil").string() + " " + (*dir_ / "sil").string() + " --out " +
@@ -119,6 +121,33 @@ TEST_F(CaseStudy, EveryRunHasItsReportAndTheComparisonItsPage) {
     EXPECT_NE(page.find("<svg"), std::string::npos) << file;
     EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg")) << file << ": an external resource";
   }
+}
+
+// signals.mf4 read by a reader of the MDF block tables written apart from the project's
+// own: the same signals, times and values, bit for bit, as signals.csv.
+TEST_F(CaseStudy, SignalsMf4HoldsExactlyWhatSignalsCsvHolds) {
+  for (const char* setup : {"mil", "sil"}) {
+    const auto r = vecusim::test::run_command("/usr/bin/python3 " + std::string(VECUSIM_SOURCE_DIR) +
+                                              "/tests/case_study/mf4_matches_csv.py " + (*dir_ / setup).string());
+    EXPECT_EQ(r.exit_code, 0) << setup << ": " << r.out;
+    EXPECT_EQ(r.out, "60001 records\n") << setup;
+  }
+}
+
+TEST_F(CaseStudy, CompareGivesTheSameFromSignalsCsvAsFromSignalsMf4) {
+  for (const char* setup : {"mil", "sil"}) {
+    const auto csv_only = *dir_ / (std::string(setup) + "-csv");
+    std::filesystem::create_directories(csv_only);
+    for (const char* file : {"signals.csv", "summary.json"})
+      std::filesystem::copy_file(*dir_ / setup / file, csv_only / file, std::filesystem::copy_options::overwrite_existing);
+  }
+  const auto r = vecusim("compare " + (*dir_ / "mil-csv").string() + " " + (*dir_ / "sil-csv").string() + " --out " +
+                         (*dir_ / "compare-csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto from_csv = json("compare-csv/compare.json"), from_mf4 = json("compare/compare.json");
+  EXPECT_EQ(from_csv["samples"], from_mf4["samples"]);
+  EXPECT_EQ(from_csv["signals"], from_mf4["signals"]);
+  EXPECT_GE(from_mf4["signals"].size(), 10u);
 }
 
 // At 500 kbit/s the frame arrives well inside the macro step, so the bus's timing adds

@@ -2,6 +2,7 @@
 #include "vecusim/report/compare.hpp"
 
 #include <cmath>
+#include <fstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 
 #include "test_dirs.hpp"
 #include "vecusim/error.hpp"
+#include "vecusim/mf4.hpp"
 
 namespace vecusim::report {
 namespace {
@@ -108,6 +110,58 @@ TEST(Compare, ARunWhoseTimesDoNotIncreaseIsRefusedWithItsLine) {
                  ":4: error: time_s 0.001 does not come after 0.001 on the line before");
   expect_refused("time_s,same\n0,1\n0.002,2\n0.001,3\n",
                  ":4: error: time_s 0.001 does not come after 0.002 on the line before");
+}
+
+}  // namespace
+}  // namespace vecusim::report
+
+namespace vecusim::report {
+namespace {
+
+void write_mf4(const std::filesystem::path& dir, double scale) {
+  std::ofstream out(dir / "signals.mf4", std::ios::binary);
+  mf4::Writer w(out, {{"x", SignalType::real, "m"}, {"n", SignalType::integer, ""}});
+  for (int i = 0; i <= 100; ++i) {
+    const std::uint64_t row[] = {to_bits(scale * i), to_bits<std::int64_t>(i / 10)};
+    w.append(TimePoint(Duration(2'000'000LL * i)), row);
+  }
+  w.finish();
+}
+
+// A run with both files is compared on signals.mf4 (here its values differ from the CSV's
+// on purpose, to see which file was read); one with only signals.csv on that.
+TEST(Compare, ReadsSignalsMf4WhenARunHasIt) {
+  const auto a = test::fresh_dir("cmp-mf4-a"), b = test::fresh_dir("cmp-mf4-b");
+  write_mf4(a, 1.0);
+  write_mf4(b, 1.5);
+  test::write(a / "signals.csv", "time_s,x\n0,100\n0.002,100\n");
+  test::write(b / "signals.csv", "time_s,x\n0,100\n0.002,100\n");
+  const Comparison c = compare_runs(a, b);
+  EXPECT_EQ(c.samples, 101u);
+  EXPECT_EQ(c.sample_interval_s, 0.002);
+  ASSERT_EQ(c.signals.size(), 2u);
+  EXPECT_EQ(c.signals[0].name, "x");
+  EXPECT_EQ(c.signals[0].max_abs, 0.5 * 100);  // at the last sample
+  EXPECT_EQ(c.signals[0].time_of_max_s, 0.2);
+  EXPECT_EQ(c.signals[1].name, "n");
+  EXPECT_EQ(c.signals[1].max_abs, 0.0);
+
+  std::filesystem::remove(b / "signals.mf4");
+  const Comparison mixed = compare_runs(a, b);  // B from its CSV: x = 100 at 0 and 2 ms
+  EXPECT_EQ(mixed.samples, 2u);
+  EXPECT_EQ(mixed.signals.at(0).max_abs, 100.0);
+  EXPECT_EQ(mixed.only_in_a, (std::vector<std::string>{"n"}));
+}
+
+TEST(Compare, ARunWithoutSignalsIsAnErrorThatNamesItsFolder) {
+  const auto a = test::fresh_dir("cmp-none-a"), b = test::fresh_dir("cmp-none-b");
+  write_mf4(b, 1.0);
+  try {
+    compare_runs(a, b);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "error: " + a.string() + " holds neither signals.mf4 nor signals.csv");
+  }
 }
 
 }  // namespace

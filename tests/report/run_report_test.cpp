@@ -1,8 +1,11 @@
 #include "vecusim/report/run_report.hpp"
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "test_dirs.hpp"
+#include "vecusim/mf4.hpp"
 
 namespace vecusim::report {
 namespace {
@@ -37,6 +40,30 @@ TEST(RunReport, SelfContainedPageWithEverySection) {
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_EQ(html.find("src="), std::string::npos);
+}
+
+// A run that recorded its signals as MDF: the report draws them from signals.mf4, each on
+// an axis with its unit.
+TEST(RunReport, DrawsTheSignalsOfSignalsMf4WithTheirUnits) {
+  const auto dir = test::fresh_dir("report-mf4");
+  {
+    std::ofstream out(dir / "signals.mf4", std::ios::binary);
+    mf4::Writer w(out, {{"v.speed_mps", SignalType::real, "m/s"}, {"v.lane", SignalType::integer, ""}});
+    for (int i = 0; i < 7; ++i) {
+      const std::uint64_t row[] = {to_bits(30.0 + i), to_bits<std::int64_t>(i / 4)};
+      w.append(TimePoint(Duration(5'000'000LL * i)), row);
+    }
+    w.finish();
+  }
+  const std::string html = run_report_html(dir);
+  EXPECT_NE(html.find("7 samples from signals.mf4."), std::string::npos);
+  EXPECT_NE(html.find(">m/s</text>"), std::string::npos);
+  EXPECT_NE(html.find("v.lane"), std::string::npos);
+  RunReportOptions options;
+  options.signals = {"v.lane", "v.missing"};
+  const std::string some = run_report_html(dir, options);
+  EXPECT_EQ(some.find(">m/s</text>"), std::string::npos);
+  EXPECT_NE(some.find("v.missing is not in signals.mf4."), std::string::npos);
 }
 
 }  // namespace
