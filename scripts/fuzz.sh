@@ -18,10 +18,11 @@ declare -A seeds=(
   [asc_fuzz]="tests/data/trace/*.asc $shared/can-logs/*.asc"
   [blf_fuzz]="tests/data/trace/*.blf $shared/can-logs/*.blf"
   [scenario_fuzz]="configs/*.toml configs/*/*.toml"
+  [mf4_fuzz]="tests/data/mf4/*.mf4"
 )
 
 failed=()
-for target in dbc_fuzz candump_fuzz asc_fuzz blf_fuzz scenario_fuzz; do
+for target in dbc_fuzz candump_fuzz asc_fuzz blf_fuzz scenario_fuzz mf4_fuzz; do
   corpus=build-fuzz/corpus/$target
   findings=build-fuzz/findings/$target
   mkdir -p "$corpus" "$findings"

@@ -3,9 +3,12 @@
 //
 // Measured per iteration: initialize, run to 60 s, finish (what `vecusim run` times as its
 // wall time), in CPU time of the thread; building the scenario (parsing, loading the
-// plug-ins) is outside. `recorded` writes the scenario's outputs (signals.csv, the bus's
-// can_frames.csv) into a temporary folder, as a run does; `bare` records nothing, which is
-// the simulation alone. Counter realtime_factor: simulated seconds per CPU second.
+// plug-ins) is outside. `recorded` is what the run writes into a temporary folder:
+//   0  nothing, the simulation alone;
+//   1  the scenario's outputs as shipped: signals.csv and the bus's can_frames.csv;
+//   2  signals.mf4 in place of signals.csv (the signals' binary values), can_frames.csv;
+//   3  signals.mf4 alone.
+// Counter realtime_factor: simulated seconds per CPU second.
 // Target: SiL >= 2000x real time on one core.
 //
 //   build/bin/case_study_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -15,6 +18,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
@@ -30,14 +34,23 @@ double thread_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void run_case_study(benchmark::State& state, const char* file, bool recorded) {
+std::vector<std::string> recording_overrides(int recorded) {
+  if (recorded == 2) return {"simulation.outputs.signals_csv=false", "simulation.outputs.signals_mf4=true"};
+  if (recorded == 3)
+    return {"simulation.outputs.signals_csv=false", "simulation.outputs.signals_mf4=true", "bus.chassis.frames_csv=false"};
+  return {};
+}
+
+void run_case_study(benchmark::State& state, const char* file) {
+  const int recording = static_cast<int>(state.range(0));
+  const bool recorded = recording != 0;
   const std::filesystem::path scenario_file = std::filesystem::path(VECUSIM_SOURCE_DIR) / "configs" / file;
   // One folder per process, so that benchmark processes side by side keep to their own.
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / ("vecusim-case-study-bench-" + std::to_string(::getpid()));
   vecusim::ScenarioBuilder builder;
   vecusim::cli::register_builtin(builder);
-  const vecusim::Scenario scenario = vecusim::Scenario::load(scenario_file);
+  const vecusim::Scenario scenario = vecusim::Scenario::load(scenario_file, recording_overrides(recording));
   const auto settings = vecusim::ScenarioBuilder::read_simulation(scenario);
   double total = 0;
   for (auto _ : state) {
@@ -58,11 +71,11 @@ void run_case_study(benchmark::State& state, const char* file, bool recorded) {
   if (recorded) std::filesystem::remove_all(out);
 }
 
-void BM_CaseStudyMil(benchmark::State& state) { run_case_study(state, "recuperation_mil.toml", state.range(0) != 0); }
-void BM_CaseStudySil(benchmark::State& state) { run_case_study(state, "recuperation_sil.toml", state.range(0) != 0); }
+void BM_CaseStudyMil(benchmark::State& state) { run_case_study(state, "recuperation_mil.toml"); }
+void BM_CaseStudySil(benchmark::State& state) { run_case_study(state, "recuperation_sil.toml"); }
 
-BENCHMARK(BM_CaseStudyMil)->ArgName("recorded")->Arg(0)->Arg(1)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CaseStudySil)->ArgName("recorded")->Arg(0)->Arg(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CaseStudyMil)->ArgName("recorded")->DenseRange(0, 2)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CaseStudySil)->ArgName("recorded")->DenseRange(0, 3)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

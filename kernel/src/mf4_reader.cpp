@@ -6,6 +6,7 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -29,11 +30,7 @@ struct Block {
 // The whole file in memory, with every read checked against its size.
 class FileImage {
  public:
-  explicit FileImage(std::filesystem::path file) : file_(std::move(file)) {
-    std::ifstream in(file_, std::ios::binary);
-    if (!in) throw Error(errc::bad_input_file, fmt::format("error: cannot read '{}'", file_.string()));
-    bytes_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  FileImage(std::string_view bytes, std::filesystem::path file) : file_(std::move(file)), bytes_(bytes) {}
 
   const std::filesystem::path& file() const noexcept { return file_; }
   std::uint64_t size() const noexcept { return bytes_.size(); }
@@ -64,7 +61,7 @@ class FileImage {
     Block b{at, bytes(at + 2, 2), get<std::uint64_t>(at + 8), get<std::uint64_t>(at + 16)};
     if (bytes(at, 2) != "##" || std::find(ids.begin(), ids.end(), b.id) == ids.end())
       fail(fmt::format("{} links to offset {}, which is not a {} block", role, at, *ids.begin()));
-    if (b.link_count > (b.length - std::min<std::uint64_t>(b.length, block_header_size)) / 8 || b.length > size() - at)
+    if (b.length < block_header_size || b.link_count > (b.length - block_header_size) / 8 || b.length > size() - at)
       fail(b, fmt::format("length {} with {} links does not fit the file", b.length, b.link_count));
     return b;
   }
@@ -82,7 +79,21 @@ class FileImage {
 
  private:
   std::filesystem::path file_;
-  std::string bytes_;
+  std::string_view bytes_;
+};
+
+// Lists of blocks (channels, data groups, data lists) must not come back to a block.
+class ListWalk {
+ public:
+  ListWalk(const FileImage& f, std::string_view what) : f_(f), what_(what) {}
+  void visit(const Block& b) {
+    if (!seen_.insert(b.at).second) f_.fail(b, fmt::format("the {} list comes back to this block", what_));
+  }
+
+ private:
+  const FileImage& f_;
+  std::string_view what_;
+  std::unordered_set<std::uint64_t> seen_;
 };
 
 struct Conversion {
@@ -165,10 +176,10 @@ Group read_group(const FileImage& f, const Block& cg, std::uint8_t record_id_siz
   g.cycle_count = f.get<std::uint64_t>(cg.data() + 8);
   g.data_bytes = f.get<std::uint32_t>(cg.data() + 24);
   g.invalidation_bytes = f.get<std::uint32_t>(cg.data() + 28);
-  std::size_t count = 0;
-  for (std::uint64_t at = f.link(cg, 1); at != 0;) {
+  ListWalk walk(f, "channel");
+  for (std::uint64_t at = f.link(cg, 1), count = 0; at != 0; ++count) {
     const Block cn = f.block(at, {"CN"}, count == 0 ? "CG" : "the channel before");
-    if (++count > f.size() / (block_header_size + 8 * cn_links)) f.fail(cn, "the channel list loops");
+    walk.visit(cn);
     const std::uint64_t d = cn.data();
     Channel c;
     c.name = f.text(f.link(cn, cn_link_name), "channel");
@@ -195,7 +206,7 @@ Group read_group(const FileImage& f, const Block& cg, std::uint8_t record_id_siz
 // The data section of a DT, or of the DTs of a DL list, as one contiguous copy.
 std::string read_data(const FileImage& f, std::uint64_t at) {
   std::string data;
-  std::size_t lists = 0;
+  ListWalk walk(f, "data");
   while (at != 0) {
     const Block b = f.block(at, {"DT", "DL", "DZ", "HL"}, "the data group");
     if (b.id == "DZ" || b.id == "HL") f.fail(b, "compressed data is not supported");
@@ -203,9 +214,10 @@ std::string read_data(const FileImage& f, std::uint64_t at) {
       data.append(f.bytes(b.data(), b.data_size()));
       break;
     }
-    if (++lists > f.size() / block_header_size) f.fail(b, "the data list loops");
+    walk.visit(b);
     const auto count = f.get<std::uint32_t>(b.data() + 4);
-    if (count > b.link_count - 1) f.fail(b, fmt::format("{} data blocks with {} links", count, b.link_count));
+    if (b.link_count == 0 || count > b.link_count - 1)
+      f.fail(b, fmt::format("{} data blocks with {} links", count, b.link_count));
     for (std::uint32_t i = 0; i < count; ++i) {
       const Block dt = f.block(f.link(b, 1 + i), {"DT"}, "a data list");
       data.append(f.bytes(dt.data(), dt.data_size()));
@@ -265,7 +277,14 @@ TimePoint master_time(const Channel& c, std::uint64_t raw) {
 }  // namespace
 
 SignalTable read_signals(const std::filesystem::path& file) {
-  const FileImage f(file);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(errc::bad_input_file, fmt::format("error: cannot read '{}'", file.string()));
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return read_signals(bytes, file);
+}
+
+SignalTable read_signals(std::string_view bytes, const std::filesystem::path& file) {
+  const FileImage f(bytes, file);
   if (f.size() < id_block_size) f.fail("not an MDF file: shorter than its 64-byte identification block");
   const std::string_view id = f.bytes(0, 8);
   if (id != finished_file_id && id != unfinished_file_id) f.fail("not an MDF file: it does not begin with \"MDF\"");
@@ -275,10 +294,10 @@ SignalTable read_signals(const std::filesystem::path& file) {
   const std::uint16_t repairs = unfinished ? f.get<std::uint16_t>(60) : 0;
 
   const Block hd = f.block(id_block_size, {"HD"}, "the identification block");
-  std::size_t groups = 0;
-  for (std::uint64_t dg_at = f.link(hd, 0); dg_at != 0;) {
+  ListWalk walk(f, "data group");
+  for (std::uint64_t dg_at = f.link(hd, 0), groups = 0; dg_at != 0; ++groups) {
     const Block dg = f.block(dg_at, {"DG"}, groups == 0 ? "HD" : "the data group before");
-    if (++groups > f.size() / block_header_size) f.fail(dg, "the data group list loops");
+    walk.visit(dg);
     const auto record_id_size = f.get<std::uint8_t>(dg.data());
     if (record_id_size != 0 && record_id_size != 1 && record_id_size != 2 && record_id_size != 4 && record_id_size != 8)
       f.fail(dg, fmt::format("record id size {} is not 0, 1, 2, 4 or 8", record_id_size));

@@ -24,6 +24,7 @@
 #include <ostream>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vecusim/signal.hpp"
@@ -69,5 +70,7 @@ class Writer {
 /// The first channel group with a time master: its times, and every other numeric channel's
 /// physical values. Throws vecusim::Error (bad_input_file) as described above.
 SignalTable read_signals(const std::filesystem::path& file);
+/// The same for a file's bytes in memory; `file` names it in messages.
+SignalTable read_signals(std::string_view bytes, const std::filesystem::path& file);
 
 }  // namespace vecusim::mf4
