@@ -9,8 +9,9 @@
 namespace vecusim::mf4 {
 namespace {
 
-// Records are written in pieces of 64 KiB.
-constexpr std::size_t buffer_words = 8192;
+// Records are written in pieces of 256 KiB: each write to a file costs several microseconds
+// besides its bytes (64 KiB pieces made the case study's file cost a third more).
+constexpr std::size_t buffer_words = 32768;
 
 // A file's blocks before they are written: links are file offsets, so a block is added
 // where it will be in the file and the links between blocks are set once both exist.

@@ -169,7 +169,7 @@ TEST(Mf4Writer, ReadsBackExactly) {
 
 TEST(Mf4Writer, AnUnfinishedFileKeepsTheRecordsWrittenSoFar) {
   std::vector<std::pair<TimePoint, std::vector<std::uint64_t>>> records;
-  for (int i = 0; i < 10'000; ++i) records.push_back({TimePoint(Duration(i)), {to_bits(1.5 * i)}});
+  for (int i = 0; i < 40'000; ++i) records.push_back({TimePoint(Duration(i)), {to_bits(1.5 * i)}});
   const std::string f = written({{"x", SignalType::real, ""}}, records, false);
   EXPECT_EQ(f.substr(0, 8), "UnFinMF ");
   EXPECT_EQ(at<std::uint16_t>(f, 60), 0x0005);  // cycle counts and the last DT's length to repair
@@ -179,7 +179,7 @@ TEST(Mf4Writer, AnUnfinishedFileKeepsTheRecordsWrittenSoFar) {
   EXPECT_EQ(at<std::uint64_t>(f, dt + 8), 24);
   const std::size_t kept = (f.size() - dt - 24) / 16;
   ASSERT_GT(kept, 0u);
-  ASSERT_LT(kept, 10'000u);
+  ASSERT_LT(kept, 40'000u);
   const SignalTable t = mf4::read_signals(write_file("unfinished.mf4", f));
   ASSERT_EQ(t.row_count(), kept);
   for (std::size_t i = 0; i < kept; ++i) ASSERT_EQ(t.columns[0][i], 1.5 * static_cast<double>(i)) << i;
