@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -10,14 +11,19 @@
 #include "builtin.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/report/run_report.hpp"
+#include "vecusim/restbus/trace_recorder.hpp"
 #include "vecusim/scenario.hpp"
 
 namespace vecusim::cli {
 namespace {
 
 // Every file a run may write besides summary.json and report.html.
-constexpr std::array<std::string_view, 6> run_files_but_report = {"signals.csv", "signals.mf4", "can_frames.csv",
-                                                                  "can.log",     "can.asc",     "can.blf"};
+std::vector<std::string_view> run_files_but_report() {
+  std::vector<std::string_view> names = {"signals.csv", "signals.mf4", "can_frames.csv"};
+  for (trace::TraceFormat f : {trace::TraceFormat::candump, trace::TraceFormat::asc, trace::TraceFormat::blf})
+    names.push_back(restbus::trace_file_name(f));
+  return names;
+}
 
 using WallClock = std::chrono::steady_clock;
 
@@ -127,7 +133,7 @@ RunOutcome run_scenario(const RunRequest& request) {
   results.write_now("summary.json", summary.dump(2) + "\n");
   // An earlier run's signals or frames left beside this run's summary would be drawn in its
   // report as this run's.
-  results.remove_unwritten(run_files_but_report);
+  results.remove_unwritten(run_files_but_report());
   if (settings.report) {
     try {
       report::RunReportOptions options;

@@ -94,8 +94,9 @@ TEST(Cli, StopTimeAndOverrides) {
 
 TEST(Cli, ARunLeavesNoFileOfAnEarlierRunThatItDoesNotWriteItself) {
   const auto dir = fresh_dir("rerun");
-  ASSERT_EQ(vecusim("run " + chain + " -q --out " + dir.string()).exit_code, 0);
+  ASSERT_EQ(vecusim("run " + chain + " -q --set simulation.outputs.signals_mf4=true --out " + dir.string()).exit_code, 0);
   ASSERT_TRUE(std::filesystem::exists(dir / "signals.csv"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "signals.mf4"));
   ASSERT_NE(read_file(dir / "report.html").find("first.y"), std::string::npos);  // drawn
   std::ofstream(dir / "notes.txt") << "kept";
   std::ofstream(dir / "can.log") << "(0.000000) can0 123#00\n";  // as if an earlier run had traced a bus
@@ -104,6 +105,7 @@ TEST(Cli, ARunLeavesNoFileOfAnEarlierRunThatItDoesNotWriteItself) {
   auto r = vecusim("run " + chain + " -q --set simulation.outputs.signals_csv=false --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir / "signals.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "signals.mf4"));
   EXPECT_FALSE(std::filesystem::exists(dir / "can.log"));
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
   ASSERT_TRUE(std::filesystem::exists(dir / "report.html"));
