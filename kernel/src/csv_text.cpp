@@ -24,15 +24,26 @@ constexpr std::array<char, 200> digit_pairs = [] {
   return pairs;
 }();
 
-// Eight decimal digits of v < 10^8 at `out`, with leading zeros: 32-bit arithmetic, two
-// digits per table entry.
+// '0' in each byte of a word.
+constexpr std::uint64_t all_zero_digits = 0x3030'3030'3030'3030;
+
+// The eight decimal digits of v < 10^8, leading zeros included, as the bytes of one word in
+// text order (the first digit in the lowest byte). The lanes of the word are split in
+// place, 4 + 4 digits in 32-bit lanes, 2 + 2 in 16-bit lanes, then single digits in bytes,
+// each split one multiply and shift that divides every lane at once (exact in these
+// ranges: x * 10486 >> 20 = x / 100 for x < 10^4, x * 103 >> 10 = x / 10 for x < 100).
+std::uint64_t eight_digits(std::uint32_t v) noexcept {
+  const std::uint64_t fours = v / 10'000 | std::uint64_t{v % 10'000} << 32;
+  const std::uint64_t hundreds = (fours * 10'486 >> 20) & 0x0000'007F'0000'007F;
+  const std::uint64_t twos = hundreds | (fours - 100 * hundreds) << 16;
+  const std::uint64_t tens = (twos * 103 >> 10) & 0x000F'000F'000F'000F;
+  return (tens | (twos - 10 * tens) << 8) | all_zero_digits;
+}
+
+// Eight decimal digits of v < 10^8 at `out`, with leading zeros.
 void write_eight(char* out, std::uint32_t v) noexcept {
-  const std::uint32_t high = v / 10'000;
-  const std::uint32_t low = v % 10'000;
-  std::memcpy(out, &digit_pairs[2 * (high / 100)], 2);
-  std::memcpy(out + 2, &digit_pairs[2 * (high % 100)], 2);
-  std::memcpy(out + 4, &digit_pairs[2 * (low / 100)], 2);
-  std::memcpy(out + 6, &digit_pairs[2 * (low % 100)], 2);
+  const std::uint64_t digits = eight_digits(v);
+  std::memcpy(out, &digits, sizeof digits);
 }
 
 // The last `count` decimal digits of `v` at `out`, with leading zeros; returns the end.
@@ -82,22 +93,6 @@ char* write_digits(char* out, std::uint64_t v) noexcept {
     return out + 2;
   }
   return write_digits(out, v, digit_count(v));
-}
-
-// '0' in each byte of a word.
-constexpr std::uint64_t all_zero_digits = 0x3030'3030'3030'3030;
-
-// The eight decimal digits of v < 10^8, leading zeros included, as the bytes of one word in
-// text order (the first digit in the lowest byte). The lanes of the word are split in
-// place, 4 + 4 digits in 32-bit lanes, 2 + 2 in 16-bit lanes, then single digits in bytes,
-// each split one multiply and shift that divides every lane at once (exact in these
-// ranges: x * 10486 >> 20 = x / 100 for x < 10^4, x * 103 >> 10 = x / 10 for x < 100).
-std::uint64_t eight_digits(std::uint32_t v) noexcept {
-  const std::uint64_t fours = v / 10'000 | std::uint64_t{v % 10'000} << 32;
-  const std::uint64_t hundreds = (fours * 10'486 >> 20) & 0x0000'007F'0000'007F;
-  const std::uint64_t twos = hundreds | (fours - 100 * hundreds) << 16;
-  const std::uint64_t tens = (twos * 103 >> 10) & 0x000F'000F'000F'000F;
-  return (tens | (twos - 10 * tens) << 8) | all_zero_digits;
 }
 
 }  // namespace
