@@ -6,6 +6,7 @@ add_library(vecusim_app
   can_commands.cpp
   dbc_commands.cpp
   trace_commands.cpp
+  signals_commands.cpp
   compare_commands.cpp
   attribute_commands.cpp
   fmu_commands.cpp

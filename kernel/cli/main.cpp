@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   vecusim::cli::add_can_commands(app);
   vecusim::cli::add_dbc_commands(app);
   vecusim::cli::add_trace_commands(app);
+  vecusim::cli::add_signals_commands(app);
   vecusim::cli::add_compare_commands(app);
   vecusim::cli::add_attribute_commands(app);
   vecusim::cli::add_fmu_commands(app);

@@ -150,6 +150,34 @@ TEST_F(CaseStudy, CompareGivesTheSameFromSignalsCsvAsFromSignalsMf4) {
   EXPECT_GE(from_mf4["signals"].size(), 10u);
 }
 
+// `vecusim signals convert` turns a run's signals.mf4 into the bytes of its signals.csv,
+// and signals.csv through MDF back into itself.
+TEST_F(CaseStudy, SignalsConvertBetweenMf4AndTheRunsCsv) {
+  const auto sil = *dir_ / "sil";
+  auto r = vecusim("signals convert " + (sil / "signals.mf4").string() + " " + (*dir_ / "from_mf4.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out, (sil / "signals.mf4").string() + " -> " + (*dir_ / "from_mf4.csv").string() +
+                       ": 12 signals, 60001 samples\n");
+  EXPECT_TRUE(read_file(*dir_ / "from_mf4.csv") == read_file(sil / "signals.csv"));
+
+  r = vecusim("signals convert " + (sil / "signals.csv").string() + " " + (*dir_ / "from_csv.mf4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  r = vecusim("signals convert " + (*dir_ / "from_csv.mf4").string() + " " + (*dir_ / "round_trip.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(read_file(*dir_ / "round_trip.csv") == read_file(sil / "signals.csv"));
+
+  r = vecusim("signals show " + sil.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("signals.mf4: 12 signals, 60001 samples from 0 s to 60 s\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ego.speed_mps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("m/s"), std::string::npos) << r.out;
+
+  r = vecusim("signals convert " + (sil / "signals.mf4").string() + " " + (*dir_ / "out.txt").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("is neither .mf4 nor .csv"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(*dir_ / "out.txt"));
+}
+
 // At 500 kbit/s the frame arrives well inside the macro step, so the bus's timing adds
 // nothing to the deviation from an ideal bus: all of it is quantization.
 TEST(CaseStudyAttribution, TheDeviationIsQuantizationNotBusTiming) {
