@@ -137,6 +137,9 @@ TEST(Compare, ReadsSignalsMf4WhenARunHasIt) {
   test::write(a / "signals.csv", "time_s,x\n0,100\n0.002,100\n");
   test::write(b / "signals.csv", "time_s,x\n0,100\n0.002,100\n");
   const Comparison c = compare_runs(a, b);
+  EXPECT_EQ(c.file_a, a / "signals.mf4");
+  EXPECT_EQ(c.file_b, b / "signals.mf4");
+  EXPECT_EQ(nlohmann::json::parse(comparison_json(c))["file_b"], (b / "signals.mf4").string());
   EXPECT_EQ(c.samples, 101u);
   EXPECT_EQ(c.sample_interval_s, 0.002);
   ASSERT_EQ(c.signals.size(), 2u);
@@ -148,6 +151,7 @@ TEST(Compare, ReadsSignalsMf4WhenARunHasIt) {
 
   std::filesystem::remove(b / "signals.mf4");
   const Comparison mixed = compare_runs(a, b);  // B from its CSV: x = 100 at 0 and 2 ms
+  EXPECT_EQ(mixed.file_b, b / "signals.csv");
   EXPECT_EQ(mixed.samples, 2u);
   EXPECT_EQ(mixed.signals.at(0).max_abs, 100.0);
   EXPECT_EQ(mixed.only_in_a, (std::vector<std::string>{"n"}));

@@ -95,6 +95,8 @@ Comparison compare_runs(const std::filesystem::path& run_a, const std::filesyste
   Comparison c;
   c.run_a = run_a;
   c.run_b = run_b;
+  c.file_a = a.table.file;
+  c.file_b = b.table.file;
   c.samples = aligned.time_s.size();
   c.sample_interval_s = c.samples > 1 ? aligned.time_s[1] - aligned.time_s[0] : 0;
   c.macro_step_s = a.macro_step_s > 0 ? a.macro_step_s : c.sample_interval_s;
@@ -143,6 +145,8 @@ std::string comparison_json(const Comparison& c) {
   nlohmann::json j;
   j["run_a"] = c.run_a.string();
   j["run_b"] = c.run_b.string();
+  j["file_a"] = c.file_a.string();
+  j["file_b"] = c.file_b.string();
   j["samples"] = c.samples;
   j["macro_step_s"] = c.macro_step_s > 0 ? nlohmann::json(c.macro_step_s) : nlohmann::json(nullptr);
   j["sample_interval_s"] = c.sample_interval_s;

@@ -1,5 +1,6 @@
 // Comparing two runs signal by signal (vecusim compare RUN_A RUN_B): the samples of the
-// two signals.csv are aligned on their exact times, and for every signal both runs have:
+// two runs' recorded signals (signals.mf4 where a run has one, else signals.csv) are
+// aligned on their exact times, and for every signal both runs have:
 //   max |Δ| and the time it occurs, RMS Δ, and the shift (in macro steps) that best aligns
 //   the two, from the normalized cross-correlation of the mean-free signals over
 //   shifts of ±max_shift_steps (ties go to the smallest shift; a constant signal has shift 0).
@@ -23,6 +24,7 @@ struct SignalDifference {
 
 struct Comparison {
   std::filesystem::path run_a, run_b;
+  std::filesystem::path file_a, file_b;  ///< the signals files read (signals.mf4 or signals.csv)
   std::size_t samples = 0;     ///< common time stamps
   /// From run A's summary.json, else the sample interval; 0 when neither is known (no
   /// summary and a single common sample): shifts are then counted in samples.
