@@ -13,7 +13,10 @@ build: deps
 	@cmake --preset default >/dev/null
 	@cmake --build --preset default
 
-demo: build
+# The demo builds only what it runs (the CLI and the plug-ins); make test builds the rest.
+demo: deps
+	@cmake --preset default >/dev/null
+	@cmake --build --preset demo
 	@scripts/demo.sh
 
 test: build

@@ -7,7 +7,7 @@ function(vecusim_add_bench name)
   target_link_libraries(${name} PRIVATE ${arg_LIBS} benchmark::benchmark vecusim_warnings)
   vecusim_lto_link(${name})
   target_compile_definitions(${name} PRIVATE VECUSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             VECUSIM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+                                             VECUSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 endfunction()
 
 file(GLOB bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of the fuzz preset (tests/fuzz) for FUZZ_SECONDS each
-# (default 60), starting from the project's own example inputs and, when present, the
-# reference files in ../shared. A crash, leak, hang (10 s per input) or undefined
+# (default 60), starting from the project's example inputs and the reference files of
+# other tools in tests/data. A crash, leak, hang (10 s per input) or undefined
 # behaviour fails the run; the input that caused it is kept in build-fuzz/findings/TARGET/
 # and can be replayed with build-fuzz/bin/TARGET FILE.
 set -euo pipefail
@@ -9,14 +9,13 @@ cd "$(dirname "$0")/.."
 
 seconds=${FUZZ_SECONDS:-60}
 bin=build-fuzz/bin
-shared=../shared
 
 # Seed inputs per target (globs that match nothing are skipped).
 declare -A seeds=(
-  [dbc_fuzz]="configs/*.dbc configs/*/*.dbc tests/data/dbc/*.dbc $shared/dbc/*.dbc"
-  [candump_fuzz]="tests/data/trace/*.log $shared/can-logs/*.log"
-  [asc_fuzz]="tests/data/trace/*.asc $shared/can-logs/*.asc"
-  [blf_fuzz]="tests/data/trace/*.blf $shared/can-logs/*.blf"
+  [dbc_fuzz]="configs/*.dbc configs/*/*.dbc tests/data/dbc/*.dbc tests/data/dbc/cantools/*.dbc"
+  [candump_fuzz]="tests/data/trace/*.log tests/data/can-logs/*.log"
+  [asc_fuzz]="tests/data/trace/*.asc tests/data/can-logs/*.asc"
+  [blf_fuzz]="tests/data/trace/*.blf tests/data/can-logs/*.blf"
   [scenario_fuzz]="configs/*.toml configs/*/*.toml"
   [mf4_fuzz]="tests/data/mf4/*.mf4"
 )

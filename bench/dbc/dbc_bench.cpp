@@ -1,6 +1,6 @@
 // DBC parsing and signal decoding/encoding speed.
 //
-//   parse:  the ~800 KB ford_lincoln_base_pt.dbc of the shared reference files, and a
+//   parse:  the ~800 KB ford_lincoln_base_pt.dbc of the reference files in tests/data/dbc/cantools, and a
 //           synthetic ~1 MB file generated here (targets: below 50 ms each)
 //   decode: every message of a database over seeded random payloads, counted in decoded
 //           signals per second (target: at least 20 million)
@@ -33,7 +33,7 @@ std::string read_file(const std::string& path) {
 }
 
 const std::string& ford_text() {
-  static const std::string text = read_file(std::string(VECUSIM_SHARED_DIR) + "/dbc/ford_lincoln_base_pt.dbc");
+  static const std::string text = read_file(std::string(VECUSIM_TEST_DATA_DIR) + "/dbc/cantools/ford_lincoln_base_pt.dbc");
   return text;
 }
 
@@ -122,7 +122,7 @@ Workload make_workload(const std::string& path) {
 void decode_bench(benchmark::State& state, const std::string& file) {
   static std::map<std::string, Workload> cache;
   auto it = cache.find(file);
-  if (it == cache.end()) it = cache.emplace(file, make_workload(std::string(VECUSIM_SHARED_DIR) + "/dbc/" + file)).first;
+  if (it == cache.end()) it = cache.emplace(file, make_workload(std::string(VECUSIM_TEST_DATA_DIR) + "/dbc/cantools/" + file)).first;
   const Workload& w = it->second;
   std::vector<dbc::DecodedSignal> out(512);
   std::int64_t signals = 0;
@@ -148,7 +148,7 @@ void BM_DecodeVehicle(benchmark::State& state) { decode_bench(state, "vehicle.db
 BENCHMARK(BM_DecodeVehicle);
 
 void BM_EncodeFord(benchmark::State& state) {
-  const Workload w = make_workload(std::string(VECUSIM_SHARED_DIR) + "/dbc/ford_lincoln_base_pt.dbc");
+  const Workload w = make_workload(std::string(VECUSIM_TEST_DATA_DIR) + "/dbc/cantools/ford_lincoln_base_pt.dbc");
   // Physical values decoded from the random payloads: valid inputs for every signal.
   std::vector<std::vector<dbc::SignalValue>> inputs;
   for (std::size_t i = 0; i < w.payloads.size(); ++i) {

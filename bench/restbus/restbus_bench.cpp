@@ -1,4 +1,4 @@
-// Rest-bus simulation of a large real DBC (shared/dbc/ford_lincoln_base_pt.dbc: every node
+// Rest-bus simulation of a large real DBC (tests/data/dbc/cantools/ford_lincoln_base_pt.dbc: every node
 // but the gateway GWM, 200 messages with cycle times, on a CAN FD bus at 500 kbit/s / 2
 // Mbit/s), with and without writing the bus as candump, ASC and BLF. Each iteration runs 100
 // ms of simulated time on a system built once; counters: frames per wall second and
@@ -31,12 +31,12 @@ kind = "can-fd"
 bitrate = 500_000
 data_bitrate = 2_000_000
 frames_csv = false
-dbc = "{}/dbc/ford_lincoln_base_pt.dbc"
+dbc = "{}/dbc/cantools/ford_lincoln_base_pt.dbc"
 nodes = ["VDM", "CMR_DSMC", "SOBDMC_HPCM_FD1", "IPMA_ADAS", "PSCM", "ABS_ESC", "TCCM", "TCM_DSL", "PCM_HEV", "PCM",
          "ECM_Diesel"]
 {}
 )",
-                     VECUSIM_SHARED_DIR, traces);
+                     VECUSIM_TEST_DATA_DIR, traces);
 }
 
 void run(benchmark::State& state, const std::string& traces) {

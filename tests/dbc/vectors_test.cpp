@@ -21,11 +21,15 @@ namespace {
 
 using nlohmann::json;
 
-const std::filesystem::path shared_dbc = std::filesystem::path(VECUSIM_SHARED_DIR) / "dbc";
+const std::filesystem::path shared_dbc = std::filesystem::path(VECUSIM_TEST_DATA_DIR) / "dbc" / "cantools";
 
+// Runs when the binary starts (the parameter list is built then): a missing folder gives an
+// empty list, which DbcVectorFiles.AllTenFilesArePresent reports, instead of an exception
+// that would stop the binary before any test runs.
 std::vector<std::string> vector_files() {
   std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(shared_dbc)) {
+  std::error_code error;
+  for (const auto& e : std::filesystem::directory_iterator(shared_dbc, error)) {
     const std::string n = e.path().filename().string();
     const std::string suffix = ".vectors.json";
     if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
@@ -374,12 +378,12 @@ TEST_P(DbcVectors, DecodeVectors) {
   EXPECT_EQ(vectors_.at("counts").at("decode").get<std::size_t>(), checked);
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedFiles, DbcVectors, ::testing::ValuesIn(vector_files()),
+INSTANTIATE_TEST_SUITE_P(CantoolsFiles, DbcVectors, ::testing::ValuesIn(vector_files()),
                          [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
 
 TEST(DbcVectorFiles, AllTenFilesArePresent) {
   // Guards against a silently empty parameter list (a moved folder would pass vacuously).
-  EXPECT_EQ(vector_files().size(), 10u);
+  EXPECT_EQ(vector_files().size(), 10u) << "in " << shared_dbc;
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Trace replay into a bus: python-can's reference traces (shared/can-logs, frames listed in
+// Trace replay into a bus: python-can's reference traces (tests/data/can-logs, frames listed in
 // its README) replayed into a CAN FD bus at 500 kbit/s / 2 Mbit/s. A frame is queued at its
 // recorded time and, the bus being idle, starts then and ends one frame duration later:
 // for classical frames bits x 2 us with the bits counted in the test from the definition
@@ -40,7 +40,7 @@ Duration recorded(double s, bool blf) {
   return Duration(static_cast<std::int64_t>(((base + s) - base) * 1e9));
 }
 
-// shared/can-logs/README.md, "Frames written"; the error frame at 50 ms is not replayed. The
+// tests/data/can-logs/README.md, "Frames written"; the error frame at 50 ms is not replayed. The
 // candump log loses the remote frame's DLC (written "7DF#R"), the others keep DLC 8.
 std::vector<Expected> sample_frames(const std::string& file) {
   const bool blf = file.ends_with(".blf");

@@ -25,7 +25,7 @@
 namespace vecusim::restbus::test {
 
 inline const std::filesystem::path data_dir = std::filesystem::path(VECUSIM_SOURCE_DIR) / "tests/restbus/data";
-inline const std::filesystem::path shared_logs = std::filesystem::path(VECUSIM_SHARED_DIR) / "can-logs";
+inline const std::filesystem::path shared_logs = std::filesystem::path(VECUSIM_TEST_DATA_DIR) / "can-logs";
 
 /// A fresh folder under the system's temporary folder, removed with the object.
 class TempDir {

@@ -15,7 +15,7 @@ using namespace std::chrono_literals;
 using std::chrono::sys_days;
 using std::chrono::year;
 
-const std::filesystem::path shared_logs = std::filesystem::path(VECUSIM_SHARED_DIR) / "can-logs";
+const std::filesystem::path shared_logs = std::filesystem::path(VECUSIM_TEST_DATA_DIR) / "can-logs";
 const std::filesystem::path data_dir = std::filesystem::path(VECUSIM_TEST_DATA_DIR) / "trace";
 
 std::vector<TraceRecord> read_text(const std::string& text, TraceInfo* info = nullptr) {

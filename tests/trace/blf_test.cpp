@@ -17,7 +17,7 @@ using namespace std::chrono_literals;
 using std::chrono::sys_days;
 using std::chrono::year;
 
-const std::filesystem::path shared_logs = std::filesystem::path(VECUSIM_SHARED_DIR) / "can-logs";
+const std::filesystem::path shared_logs = std::filesystem::path(VECUSIM_TEST_DATA_DIR) / "can-logs";
 
 std::string file_bytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -13,7 +13,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-const std::filesystem::path shared_logs = std::filesystem::path(VECUSIM_SHARED_DIR) / "can-logs";
+const std::filesystem::path shared_logs = std::filesystem::path(VECUSIM_TEST_DATA_DIR) / "can-logs";
 
 std::vector<TraceRecord> read_text(const std::string& text, TraceInfo* info = nullptr) {
   std::istringstream in(text);

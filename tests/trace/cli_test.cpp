@@ -10,7 +10,7 @@ namespace vecusim::trace {
 namespace {
 
 const std::string vecusim = std::string(VECUSIM_BINARY_DIR) + "/bin/vecusim";
-const std::string logs = std::string(VECUSIM_SHARED_DIR) + "/can-logs";
+const std::string logs = std::string(VECUSIM_TEST_DATA_DIR) + "/can-logs";
 const std::string dbc = std::string(VECUSIM_TEST_DATA_DIR) + "/dbc/sample_frames.dbc";
 
 std::string text_of(const std::filesystem::path& p) {
