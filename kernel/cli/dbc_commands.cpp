@@ -138,6 +138,12 @@ void show_database(const Database& db) {
     fmt::print("{:<10} {:<{}} {:>3} {:>4} {:>8}  {:<6} {}\n", id_text(m.id), m.name, width, m.length, m.signals.size(),
                m.cycle_time() ? format(*m.cycle_time()) : "-", flags, fmt::join(m.senders, ","));
   }
+  if (!db.independent_signals().empty()) {
+    std::vector<std::string_view> names;
+    for (const dbc::Signal& s : db.independent_signals()) names.push_back(s.name);
+    fmt::print("{} signals in no frame (VECTOR__INDEPENDENT_SIG_MSG; never sent, received or decoded): {}\n",
+               names.size(), fmt::join(names, ", "));
+  }
 }
 
 // Letters that mark a signal's bits in the layout table.
@@ -253,6 +259,8 @@ void run_show(const ShowOptions& o) {
       for (const dbc::Node& n : db.nodes()) out["nodes"].push_back(n.name);
       out["messages"] = nlohmann::json::array();
       for (const Message& m : db.messages()) out["messages"].push_back(message_json(m));
+      out["independent_signals"] = nlohmann::json::array();
+      for (const dbc::Signal& s : db.independent_signals()) out["independent_signals"].push_back(s.name);
     }
     fmt::print("{}\n", out.dump(2));
     return;

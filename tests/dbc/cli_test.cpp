@@ -1,8 +1,12 @@
 // The `vecusim dbc` commands, run as a user runs them: output and exit codes. Expected
-// values come from the cantools vectors of the shared DBC files and from hand-derived bit
+// values come from the cantools vectors of the DBC files in tests/data and from hand-derived bit
 // layouts.
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -13,7 +17,7 @@
 namespace {
 
 const std::string vecusim = std::string(VECUSIM_BINARY_DIR) + "/bin/vecusim";
-const std::string shared = std::string(VECUSIM_SHARED_DIR) + "/dbc";
+const std::string shared = std::string(VECUSIM_TEST_DATA_DIR) + "/dbc/cantools";
 
 struct Result {
   int exit_code = -1;
@@ -110,6 +114,27 @@ TEST(DbcCli, ShowPrintsTheBitLayout) {
   const auto all = vec(fmt::format("dbc show {}/ford_lincoln_base_pt.dbc --json", shared));
   ASSERT_EQ(0, all.exit_code);
   EXPECT_EQ(331u, nlohmann::json::parse(all.output).at("messages").size());
+}
+
+TEST(DbcCli, ShowListsTheSignalsThatNoFrameCarries) {
+  const auto file = std::filesystem::temp_directory_path() / fmt::format("vecusim-dbc-cli-{}.dbc", ::getpid());
+  std::ofstream(file) << "VERSION \"\"\nBU_: Engine\n"
+                         "BO_ 1073741824 VECTOR__INDEPENDENT_SIG_MSG: 0 Vector__XXX\n"
+                         " SG_ New_Signal_943 : 0|8@1+ (1,0) [0|0] \"\" Vector__XXX\n"
+                         " SG_ Spare : 8|8@1+ (1,0) [0|0] \"\" Vector__XXX\n"
+                         "BO_ 291 Real: 8 Engine // the only frame\n"
+                         " SG_ S : 0|8@1+ (1,0) [0|0] \"\" Vector__XXX\n";
+  const auto r = vec(fmt::format("dbc show {}", file.string()));
+  const auto json = vec(fmt::format("dbc show {} --json", file.string()));
+  std::filesystem::remove(file);
+  ASSERT_EQ(0, r.exit_code) << r.output;
+  EXPECT_NE(std::string::npos, r.output.find(": 1 messages, 1 signals, 1 nodes")) << r.output;
+  EXPECT_NE(std::string::npos,
+            r.output.find("2 signals in no frame (VECTOR__INDEPENDENT_SIG_MSG; never sent, received or decoded): "
+                          "New_Signal_943, Spare\n"))
+      << r.output;
+  ASSERT_EQ(0, json.exit_code) << json.output;
+  EXPECT_EQ(nlohmann::json::parse(json.output).at("independent_signals"), nlohmann::json::parse(R"(["New_Signal_943", "Spare"])"));
 }
 
 }  // namespace

@@ -305,6 +305,53 @@ BO_ 1 Real: 1 Engine
 )");
   EXPECT_EQ(1u, db.messages().size());
   EXPECT_TRUE(db.warnings().empty());
+  ASSERT_EQ(1u, db.independent_signals().size());
+  EXPECT_EQ("Orphan", db.independent_signals()[0].name);
+}
+
+TEST(DbcParser, IndependentSignalsPseudoMessageWithoutTheExtendedFlag) {
+  // CANdb++ writes the pseudo message as 1073741824 (0x40000000) too: more than 29 bits
+  // without bit 31, which would be refused for any other message.
+  const Database db = parse(R"(
+BO_ 1073741824 VECTOR__INDEPENDENT_SIG_MSG: 0 Vector__XXX
+   SG_ New_Signal_943 : 0|8@1+ (1,0) [0|0] "" Vector__XXX
+   SG_ New_Signal_944 : 8|16@0- (0.5,-3) [-10|10] "V" Vector__XXX
+BO_ 2 Real: 8 Engine
+ SG_ S : 0|8@1+ (1,0) [0|0] "" Vector__XXX
+)");
+  ASSERT_EQ(1u, db.messages().size());
+  EXPECT_EQ("Real", db.messages()[0].name);
+  EXPECT_EQ(nullptr, db.find(bus::CanId::extended_id(0x40000000u & bus::CanId::max_extended)));
+  ASSERT_EQ(2u, db.independent_signals().size());
+  EXPECT_EQ("New_Signal_943", db.independent_signals()[0].name);
+  EXPECT_EQ("New_Signal_944", db.independent_signals()[1].name);
+  EXPECT_EQ(0.5, db.independent_signals()[1].factor);
+  EXPECT_EQ("V", db.independent_signals()[1].unit);
+  // Any other message with that id is still refused.
+  EXPECT_EQ("t.dbc:1:5: error: message id 0x40000000 of 'Other' does not fit in 29 bits",
+            error_of("BO_ 1073741824 Other: 0 Vector__XXX\n"));
+}
+
+TEST(DbcParser, LineCommentsAreIgnored) {
+  // "//" comments as cantools accepts them: on a line of their own, after a statement,
+  // inside a statement that spans lines, and holding characters that would mean something.
+  const Database db = parse(R"(// a comment before everything; "quoted" too
+BO_ 291 M: 8 Engine // after a statement
+ // on a line inside the message
+ SG_ S : 0|8@1+ (1,0) [0|0] "km/h" Vector__XXX // after a signal
+CM_ SG_ 291 S "a // in a string is text";
+BA_DEF_ BO_ "GenMsgCycleTime" INT 0 65535; // ; and " in a comment
+VAL_ 291 S 0 "off" // between values
+  1 "on";
+)");
+  ASSERT_EQ(1u, db.messages().size());
+  ASSERT_EQ(1u, db.messages()[0].signals.size());
+  const dbc::Signal& sig = db.messages()[0].signals[0];
+  EXPECT_EQ("km/h", sig.unit);
+  EXPECT_EQ("a // in a string is text", sig.comment);
+  ASSERT_EQ(2u, sig.value_descriptions.size());
+  EXPECT_EQ("on", sig.value_descriptions[1].label);
+  EXPECT_TRUE(db.warnings().empty()) << db.warnings()[0];
 }
 
 TEST(DbcParserErrors, Messages) {

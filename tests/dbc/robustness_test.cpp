@@ -15,7 +15,7 @@ namespace vecusim::dbc {
 namespace {
 
 std::string shared_file(const std::string& name) {
-  std::ifstream in(std::string(VECUSIM_SHARED_DIR) + "/dbc/" + name, std::ios::binary);
+  std::ifstream in(std::string(VECUSIM_TEST_DATA_DIR) + "/dbc/cantools/" + name, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();

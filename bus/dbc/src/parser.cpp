@@ -222,18 +222,18 @@ class Parser {
     if (written > 0xFFFF'FFFFu) s_.fail_at(id_at, fmt::format("message id {} does not fit in 32 bits", written));
     const auto raw_id = static_cast<std::uint32_t>(written);
     const std::uint32_t value = raw_id & ~dbc_extended_flag;
+    if (name == independent_signals_message && value > bus::CanId::max_extended) {
+      // CANdb++'s holder of signals that belong to no message (0x40000000, written with or
+      // without the extended flag): not a frame; its signals are kept apart.
+      ignored_ids_.insert(raw_id);
+      current_ = std::nullopt;
+      skipping_message_ = true;
+      return;
+    }
     bus::CanId id;
     if (raw_id & dbc_extended_flag) {
-      if (value > bus::CanId::max_extended) {
-        if (name == independent_signals_message) {
-          // CANdb++'s holder of signals that belong to no message: not a frame.
-          ignored_ids_.insert(raw_id);
-          current_ = std::nullopt;
-          skipping_message_ = true;
-          return;
-        }
+      if (value > bus::CanId::max_extended)
         s_.fail_at(id_at, fmt::format("extended message id 0x{:X} of '{}' does not fit in 29 bits", value, name));
-      }
       id = bus::CanId::extended_id(value);
     } else if (raw_id > bus::CanId::max_standard) {
       if (raw_id > bus::CanId::max_extended)
@@ -324,7 +324,10 @@ class Parser {
       const std::string_view receiver = s_.name("a receiving node");
       if (receiver != no_node) sig.receivers.emplace_back(receiver);
     }
-    if (skipping_message_) return;
+    if (skipping_message_) {
+      c_.independent_signals.push_back(std::move(sig));
+      return;
+    }
     c_.messages[*current_].signals.push_back(std::move(sig));
     simple_mux_[*current_].push_back(selector);
   }

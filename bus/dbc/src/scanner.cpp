@@ -36,11 +36,21 @@ bool Scanner::skip_blanks() noexcept {
       line_start_ = ++pos_;
     } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
       ++pos_;
+    } else if (at_line_comment()) {
+      skip_line_comment();
     } else {
       return true;
     }
   }
   return false;
+}
+
+// "//" cannot start a DBC token, so outside a string it can only be a C++-style comment,
+// which cantools and some generators accept: it runs to the end of the line.
+bool Scanner::at_line_comment() const noexcept { return pos_ + 1 < end_ && pos_[0] == '/' && pos_[1] == '/'; }
+
+void Scanner::skip_line_comment() noexcept {
+  while (pos_ < end_ && *pos_ != '\n') ++pos_;
 }
 
 bool Scanner::next_at_column_one() noexcept { return skip_blanks() && pos_ == line_start_; }
@@ -229,6 +239,10 @@ void Scanner::skip_statement() {
     }
     if (c == '"') {
       quoted("a string");
+      continue;
+    }
+    if (at_line_comment()) {
+      skip_line_comment();
       continue;
     }
     if (c == '\n') {

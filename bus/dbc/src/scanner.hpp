@@ -23,7 +23,7 @@ class Scanner {
  public:
   Scanner(std::string_view text, const std::string& source_name) noexcept;
 
-  /// Skips spaces, tabs and line ends; returns false at the end of the text.
+  /// Skips spaces, tabs, line ends and "//" comments; returns false at the end of the text.
   bool skip_blanks() noexcept;
   bool at_end() noexcept { return !skip_blanks(); }
   /// The next character after blanks, or '\0' at the end.
@@ -73,6 +73,8 @@ class Scanner {
   static double to_double(const NumberToken& t);
 
  private:
+  bool at_line_comment() const noexcept;
+  void skip_line_comment() noexcept;
   std::string describe_next();
   std::uint32_t column_of(const char* p) const noexcept;
 

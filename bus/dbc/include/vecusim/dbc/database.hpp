@@ -47,6 +47,10 @@ struct DatabaseContent {
   std::vector<Node> nodes;  ///< BU_
   std::vector<ValueTable> value_tables;
   std::vector<Message> messages;
+  /// The signals of CANdb++'s pseudo message VECTOR__INDEPENDENT_SIG_MSG (id 0x40000000,
+  /// or 0xC0000000 with the extended flag): signals the network knows that no frame
+  /// carries. They are listed, never sent, received or decoded.
+  std::vector<Signal> independent_signals;
   std::vector<AttributeDefinition> attribute_definitions;
   Attributes attributes;  ///< network attributes
   std::vector<std::string> environment_variables;  ///< EV_ names (their details are not kept)
@@ -70,6 +74,7 @@ class Database {
   const std::string& comment() const noexcept { return c_.comment; }
   std::span<const Node> nodes() const noexcept { return c_.nodes; }
   std::span<const Message> messages() const noexcept { return c_.messages; }
+  std::span<const Signal> independent_signals() const noexcept { return c_.independent_signals; }
   std::span<const ValueTable> value_tables() const noexcept { return c_.value_tables; }
   std::span<const AttributeDefinition> attribute_definitions() const noexcept { return c_.attribute_definitions; }
   const Attributes& attributes() const noexcept { return c_.attributes; }
