@@ -11,6 +11,7 @@ add_library(vecusim_kernel
   src/results.cpp
   src/sample_recorder.cpp
   src/scenario.cpp
+  src/shared_object.cpp
   src/signal.cpp
   src/system.cpp
   src/time.cpp

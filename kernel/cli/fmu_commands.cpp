@@ -64,8 +64,8 @@ void export_command(const ExportArgs& args) {
   print_summary(fmi::export_scenario_fmu(builder, o), args.output);
 }
 
-void info_command(const std::string& file) {
-  const fmi::FmuPlant fmu("info", file);
+void info_command(const std::string& file, std::uint64_t unpack_limit_mib) {
+  const fmi::FmuPlant fmu("info", file, unpack_limit_mib << 20);
   const fmi::ModelDescription& md = fmu.description();
   fmt::print("{}: FMI 2.0 Co-Simulation, model '{}', model identifier {}\n", file, md.model_name,
              md.co_simulation->model_identifier);
@@ -96,9 +96,12 @@ void add_fmu_commands(CLI::App& app) {
   exp->callback([args] { export_command(*args); });
 
   auto file = std::make_shared<std::string>();
+  auto limit_mib = std::make_shared<std::uint64_t>(fmi::default_unpack_limit >> 20);
   CLI::App* info = fmu->add_subcommand("info", "Print what an FMU declares: model, GUID, variables");
   info->add_option("fmu", *file, "FMU file")->required();
-  info->callback([file] { info_command(*file); });
+  info->add_option("--unpack-limit-mib", *limit_mib, "Most the FMU may unpack to, in MiB (default 1024)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  info->callback([file, limit_mib] { info_command(*file, *limit_mib); });
 }
 
 }  // namespace vecusim::cli

@@ -251,6 +251,18 @@ TEST_F(ExportedArchive, ExportErrorsExitWith2) {
   EXPECT_NE(bad_id.out.find("model identifier '9lives' is not a C identifier"), std::string::npos) << bad_id.out;
   EXPECT_EQ(vecusim("fmu export").exit_code, 2);
   EXPECT_EQ(vecusim("fmu").exit_code, 2);
+  // An output that is a folder, or in a folder that does not exist: said as such, nothing made.
+  const std::string gain_chain = (source_dir / "configs/fmi/gain_chain.toml").string();
+  const auto to_folder = vecusim("fmu export " + gain_chain + " -o " + dir_->string());
+  EXPECT_EQ(to_folder.exit_code, 1);
+  EXPECT_NE(to_folder.out.find("cannot create '" + dir_->string() + "': it is a folder (name the file to write)"),
+            std::string::npos)
+      << to_folder.out;
+  const auto no_folder = vecusim("fmu export " + gain_chain + " -o " + (*dir_ / "none/sub/x.fmu").string());
+  EXPECT_EQ(no_folder.exit_code, 1);
+  EXPECT_NE(no_folder.out.find("there is no folder '" + (*dir_ / "none/sub").string() + "'"), std::string::npos)
+      << no_folder.out;
+  EXPECT_FALSE(std::filesystem::exists(*dir_ / "none"));
   // `vecusim run` takes a scenario with [fmi].
   EXPECT_EQ(vecusim("run " + (source_dir / "configs/fmi/gain_chain.toml").string() + " -q --out " +
                     (*dir_ / "run").string())

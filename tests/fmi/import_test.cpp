@@ -1,6 +1,7 @@
 // FMUs as plants: a tiny FMU written in C without vecusim (tests/fmi/tiny) against its model
 // x(t + h) = x(t) + k u(t) h; the project's own exported FMU inside another scenario, bit for
 // bit against the scenario it was made of; every refusal with its message.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "builtin.hpp"
@@ -8,6 +9,7 @@
 #include "test_master.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/fmi/fmu_plant.hpp"
+#include "vecusim/fmi/zip_archive.hpp"
 
 namespace vecusim::test {
 namespace {
@@ -111,7 +113,7 @@ TEST(FmuPlant, RefusalsNameTheProblem) {
                 "binary is {5b1d0c52-7a3e-4c55-9b1e-tiny-integrator}");
   EXPECT_EQ(error_for((dir / "none.fmu").string()), at + "FMU '" + (dir / "none.fmu").string() + "': there is no such file");
   write_file(dir / "text.fmu", "not a zip archive\n");
-  EXPECT_NE(error_for((dir / "text.fmu").string()).find("': is not an FMU archive: "), std::string::npos);
+  EXPECT_NE(error_for((dir / "text.fmu").string()).find("': cannot be unpacked: "), std::string::npos);
 
   EXPECT_EQ(error_for(tiny, "guid = \"{5b1d0c52}\"\n"),
             (dir / "s.toml").string() +
@@ -133,6 +135,65 @@ TEST(FmuPlant, RefusalsNameTheProblem) {
             (dir / "s.toml").string() + ":16:9: error: [[plant]] 'integ': 'model' cannot be combined with 'fmu'");
   EXPECT_EQ(error_for(tiny, "giud = \"x\"\n"),
             (dir / "s.toml").string() + ":16:1: error: [[plant]] 'integ': unknown key 'giud'; did you mean 'guid'?");
+}
+
+// The tiny FMU's model description with another model identifier.
+std::string tiny_description_with_identifier(const std::string& id) {
+  std::string xml = read_file(source_dir / "tests/fmi/tiny/modelDescription.xml");
+  const std::string from = "modelIdentifier=\"tiny_integrator\"";
+  xml.replace(xml.find(from), from.size(), "modelIdentifier=\"" + id + "\"");
+  return xml;
+}
+
+TEST(FmuPlant, AModelIdentifierThatLeadsOutOfTheFmuLoadsNothing) {
+  const auto dir = fresh_dir("tiny_escape");
+  // A real binary where the identifier's "../" would reach, outside the unpacked FMU.
+  const auto outside = std::filesystem::temp_directory_path() / fmt::format("vecusim-escape-{}", ::getpid());
+  std::filesystem::create_directories(outside);
+  const auto tiny_so = std::filesystem::path(VECUSIM_FMI_TEST_FMUS).parent_path() / "tiny" / "tiny_integrator.so";
+  std::filesystem::copy_file(tiny_so, outside / "tiny_integrator.so", std::filesystem::copy_options::overwrite_existing);
+  const std::string id = "../../../" + outside.filename().string() + "/tiny_integrator";
+  {
+    fmi::ZipWriter zip(dir / "escape.fmu");
+    zip.add_text("modelDescription.xml", tiny_description_with_identifier(id));
+    zip.commit();
+  }
+  write_file(dir / "s.toml", tiny_scenario((dir / "escape.fmu").string()));
+  const std::string error = build_error(dir / "s.toml");
+  std::filesystem::remove_all(outside);
+  EXPECT_EQ(error, (dir / "s.toml").string() + ":15:7: error: [[plant]] 'integ': FMU '" + (dir / "escape.fmu").string() +
+                       "': modelDescription.xml: <CoSimulation> modelIdentifier '" + id +
+                       "' is not a C identifier (letters, digits, '_', not starting with a digit), as FMI requires: "
+                       "it names the binary to load");
+}
+
+TEST(FmuPlant, AnArchiveThatUnpacksToMoreThanTheLimitIsRefusedBeforeItIsWritten) {
+  const auto dir = fresh_dir("tiny_bomb");
+  {
+    // 3 MiB of zeros deflate to a few kB: a small bomb, against a limit of 1 MiB.
+    fmi::ZipWriter zip(dir / "bomb.fmu");
+    zip.add_text("modelDescription.xml", read_file(source_dir / "tests/fmi/tiny/modelDescription.xml"));
+    zip.add_text("resources/zeros.bin", std::string(3u << 20, '\0'));
+    zip.commit();
+  }
+  EXPECT_LT(std::filesystem::file_size(dir / "bomb.fmu"), 64u * 1024);
+  write_file(dir / "s.toml", tiny_scenario((dir / "bomb.fmu").string(), "unpack_limit_mib = 1\n"));
+  const std::string error = build_error(dir / "s.toml");
+  const std::string expected = "': cannot be unpacked: '" + (dir / "bomb.fmu").string() +
+                               "' unpacks to more than the limit of 1 MiB (";
+  EXPECT_NE(error.find(expected), std::string::npos) << error;
+  EXPECT_NE(error.find("a [[plant]]'s unpack_limit_mib or fmu info --unpack-limit-mib raises it"), std::string::npos);
+
+  const auto info = vecusim("fmu info --unpack-limit-mib 1 " + (dir / "bomb.fmu").string());
+  EXPECT_EQ(info.exit_code, 2) << info.out;
+  EXPECT_NE(info.out.find("unpacks to more than the limit of 1 MiB"), std::string::npos) << info.out;
+  // Within the default limit the same archive unpacks (and then fails for want of a binary).
+  const auto within = vecusim("fmu info " + (dir / "bomb.fmu").string());
+  EXPECT_NE(within.out.find("has no binary for this platform"), std::string::npos) << within.out;
+
+  write_file(dir / "s.toml", tiny_scenario((dir / "bomb.fmu").string(), "unpack_limit_mib = 0\n"));
+  EXPECT_EQ(build_error(dir / "s.toml"),
+            (dir / "s.toml").string() + ":16:20: error: [[plant]] 'integ': 'unpack_limit_mib' must be positive (MiB)");
 }
 
 TEST(FmuPlant, InfoCommandShowsTheDescription) {

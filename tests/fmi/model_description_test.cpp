@@ -195,6 +195,18 @@ TEST(FmiModelDescription, ReaderNamesWhatIsWrong) {
                  "bad.xml: variable 'u' has no type element (Real, Integer, Boolean, String)");
 }
 
+TEST(FmiModelDescription, AModelIdentifierMustBeACIdentifier) {
+  // It names binaries/<platform>/<modelIdentifier>.so: anything else could lead out of the FMU.
+  for (const std::string id : {"../../../../tmp/evil", "/tmp/evil", "a/b", "9lives", "a-b", "a.b", ""}) {
+    const std::string xml = R"(<fmiModelDescription fmiVersion="2.0" modelName="m" guid="g"><CoSimulation modelIdentifier=")" +
+                            id + R"("/><ModelVariables/></fmiModelDescription>)";
+    expect_refused(xml, "bad.xml: <CoSimulation> modelIdentifier '" + id +
+                            "' is not a C identifier (letters, digits, '_', not starting with a digit), as FMI "
+                            "requires: it names the binary to load");
+  }
+  EXPECT_TRUE(is_c_identifier("_Tiny_Integrator2"));
+}
+
 TEST(FmiModelDescription, GuidIsAHashOfTheInterface) {
   const ModelDescription md = sample();
   const std::string guid = model_guid(md);

@@ -2,6 +2,8 @@
 // file and the defect, and never calls into a refused plug-in.
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -41,7 +43,27 @@ TEST(AbiRefusal, NoSuchFile) {
 TEST(AbiRefusal, NotASharedLibrary) {
   const std::string f = ::testing::TempDir() + "/not_a_library.so";
   std::ofstream(f) << "This is a text file that someone named like a plug-in, long enough for an ELF header.\n";
-  EXPECT_EQ(load_error(f), "plug-in '" + f + "': does not load: " + f + ": invalid ELF header");
+  EXPECT_EQ(load_error(f), "plug-in '" + f + "': is not an ELF file");
+}
+
+TEST(AbiRefusal, ATruncatedPlugInIsRefusedBeforeItIsMapped) {
+  // Cut anywhere, a plug-in must give a message: the dynamic loader would map the missing
+  // pages and die of SIGBUS on the first access.
+  const std::string whole = std::string(VECUSIM_BINARY_DIR) + "/lib/hello_vecu.so";
+  std::ifstream in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 20'000u);
+  const std::string f = ::testing::TempDir() + "/truncated_plugin.so";
+  std::vector<std::size_t> cuts = {0, 1, 40, 63, 64, 100, 1000, bytes.size() - 1};
+  for (std::size_t at = 4096; at < bytes.size(); at += 4093) cuts.push_back(at);
+  for (const std::size_t cut : cuts) {
+    std::ofstream(f, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(cut));
+    const std::string error = load_error(f);
+    const bool located = error.starts_with("plug-in '" + f + "': is cut short (" + std::to_string(cut) + " bytes): its ") ||
+                         error.starts_with("plug-in '" + f + "': is " + std::to_string(cut) + " bytes long, too short");
+    EXPECT_TRUE(located) << "cut at " << cut << ": " << error;
+  }
+  std::remove(f.c_str());
 }
 
 TEST(AbiRefusal, ADependencyThatDoesNotLoadGivesTheLoadersReason) {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "vecusim/error.hpp"
+#include "vecusim/shared_object.hpp"
 
 namespace vecusim::fmi {
 namespace {
@@ -51,6 +52,8 @@ const std::array<std::string_view, 34>& fmi2_function_names() noexcept { return 
 Fmi2Binary Fmi2Binary::load(const std::filesystem::path& file) {
   Fmi2Binary b;
   b.file_ = file;
+  if (auto problem = shared_object_problem(file))
+    throw Error(errc::bad_input_file, fmt::format("'{}' cannot be loaded: it {}", file.string(), *problem));
   b.handle_ = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (b.handle_ == nullptr) {
     const char* why = dlerror();

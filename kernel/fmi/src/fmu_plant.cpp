@@ -94,7 +94,7 @@ std::string read_text(const std::filesystem::path& file) {
 
 }  // namespace
 
-FmuPlant::FmuPlant(std::string name, const std::filesystem::path& fmu)
+FmuPlant::FmuPlant(std::string name, const std::filesystem::path& fmu, std::uint64_t unpack_limit)
     : Component(std::move(name)), fmu_file_(fmu), state_(std::make_unique<State>()) {
   auto fail = [&](const std::string& why) -> void {
     throw Error(errc::bad_input_file, fmt::format("FMU '{}': {}", fmu.string(), why));
@@ -104,9 +104,10 @@ FmuPlant::FmuPlant(std::string name, const std::filesystem::path& fmu)
   unpacked_ = make_private_dir();
   try {
     try {
-      extract_zip(fmu, unpacked_);
+      extract_zip(fmu, unpacked_, unpack_limit);
     } catch (const Error& e) {
-      fail(fmt::format("is not an FMU archive: {}", e.what()));
+      if (e.code() == errc::io_failed) throw;  // this machine's problem, not the FMU's
+      fail(fmt::format("cannot be unpacked: {}", e.what()));
     }
     const auto xml = unpacked_ / "modelDescription.xml";
     if (!std::filesystem::is_regular_file(xml, ec)) fail("has no modelDescription.xml, so it is not an FMU");
@@ -301,9 +302,11 @@ void FmuPlant::report(nlohmann::json& summary) const {
 std::unique_ptr<Component> make_fmu_plant(const std::string& name, const ConfigTable& entry, const ConfigTable& params) {
   const std::filesystem::path file = entry.get_path("fmu");
   const auto guid = entry.get_optional<std::string>("guid");
+  const std::int64_t limit_mib = entry.get_or<std::int64_t>("unpack_limit_mib", std::int64_t{default_unpack_limit >> 20});
+  entry.require(limit_mib > 0 && limit_mib <= (std::int64_t{1} << 40), "unpack_limit_mib", "must be positive (MiB)");
   std::unique_ptr<FmuPlant> plant;
   try {
-    plant = std::make_unique<FmuPlant>(name, file);
+    plant = std::make_unique<FmuPlant>(name, file, static_cast<std::uint64_t>(limit_mib) << 20);
   } catch (const Error& e) {
     if (e.code() != errc::bad_input_file && e.code() != errc::io_failed) throw;
     config_error(entry.source("fmu"), fmt::format("{}: {}", entry.what(), e.what()));

@@ -141,6 +141,17 @@ std::string render(const pugi::xml_document& doc) {
   throw Error(errc::bad_input_file, fmt::format("{}: {}", source, message));
 }
 
+}  // namespace
+
+bool is_c_identifier(std::string_view s) {
+  if (s.empty() || (s.front() >= '0' && s.front() <= '9')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+namespace {
+
 std::string required(pugi::xml_node node, const char* name, const std::string& source) {
   pugi::xml_attribute a = node.attribute(name);
   if (!a) bad(source, fmt::format("<{}> has no '{}' attribute", node.name(), name));
@@ -248,6 +259,10 @@ ModelDescription parse_model_description(std::string_view xml, const std::string
   if (pugi::xml_node cs = root.child("CoSimulation")) {
     CoSimulationInfo info;
     info.model_identifier = required(cs, "modelIdentifier", source);
+    if (!is_c_identifier(info.model_identifier))
+      bad(source, fmt::format("<CoSimulation> modelIdentifier '{}' is not a C identifier (letters, digits, '_', not "
+                              "starting with a digit), as FMI requires: it names the binary to load",
+                              info.model_identifier));
     info.needs_execution_tool = read_bool(cs, "needsExecutionTool", source);
     info.can_handle_variable_communication_step_size = read_bool(cs, "canHandleVariableCommunicationStepSize", source);
     info.can_interpolate_inputs = read_bool(cs, "canInterpolateInputs", source);

@@ -215,8 +215,6 @@ ExportedFmu export_scenario_fmu(ScenarioBuilder& builder, const ScenarioExportOp
     manifest.files.push_back(std::move(entry));
   }
 
-  std::error_code ec;
-  if (options.output.has_parent_path()) std::filesystem::create_directories(options.output.parent_path(), ec);
   ExportedFmu out{md, {}};
   ZipWriter zip(options.output);
   auto add_text = [&](const std::string& name, std::string text) {

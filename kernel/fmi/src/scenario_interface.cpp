@@ -11,13 +11,6 @@
 namespace vecusim::fmi {
 namespace {
 
-bool is_c_identifier(std::string_view s) {
-  if (s.empty() || (s.front() >= '0' && s.front() <= '9')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
-  });
-}
-
 // The entries of [[fmi.<key>]], named in messages by their variable name or target.
 std::vector<ConfigTable> entries(const ConfigTable& fmi, std::string_view key, std::string_view target_key) {
   std::vector<ConfigTable> out;

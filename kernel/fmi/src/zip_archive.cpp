@@ -3,8 +3,10 @@
 #include <sys/stat.h>
 #include <zip.h>
 
+#include <cerrno>
+#include <cstring>
 #include <ctime>
-#include <fstream>
+#include <cstdio>
 #include <memory>
 
 #include <fmt/format.h>
@@ -66,6 +68,13 @@ std::optional<std::string> check_entry_name(std::string_view name) {
 }
 
 ZipWriter::ZipWriter(const std::filesystem::path& file) : file_(file) {
+  // Said plainly, before libzip turns them into "Operation not supported" or similar.
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw Error(errc::io_failed, fmt::format("cannot create '{}': it is a folder (name the file to write)", file.string()));
+  const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(folder, ec))
+    throw Error(errc::io_failed, fmt::format("cannot create '{}': there is no folder '{}'", file.string(), folder.string()));
   int code = 0;
   archive_ = zip_open(file.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
   if (archive_ == nullptr) {
@@ -135,13 +144,32 @@ std::vector<std::string> zip_entry_names(const std::filesystem::path& archive) {
   return names;
 }
 
-void extract_zip(const std::filesystem::path& archive, const std::filesystem::path& dir) {
+void extract_zip(const std::filesystem::path& archive, const std::filesystem::path& dir, std::uint64_t limit) {
   ReadArchive z = open_for_reading(archive);
   auto refuse = [&](std::string_view entry, std::string_view why) {
     throw Error(errc::bad_input_file, fmt::format("'{}': entry '{}' {}", archive.string(), entry, why));
   };
-  std::filesystem::create_directories(dir);
+  const auto too_large = [&](std::uint64_t bytes) {
+    return fmt::format("'{}' unpacks to more than the limit of {} MiB ({} bytes at least); a [[plant]]'s "
+                       "unpack_limit_mib or fmu info --unpack-limit-mib raises it",
+                       archive.string(), limit >> 20, bytes);
+  };
   const zip_int64_t n = zip_get_num_entries(z.get(), 0);
+  // The declared sizes first, so that a bomb is refused before its first byte is written.
+  std::uint64_t declared = 0;
+  for (zip_int64_t k = 0; k < n; ++k) {
+    zip_stat_t st;
+    if (zip_stat_index(z.get(), static_cast<zip_uint64_t>(k), 0, &st) == 0 && (st.valid & ZIP_STAT_SIZE) != 0)
+      declared += st.size;
+    if (declared > limit) throw Error(errc::bad_input_file, too_large(declared));
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(errc::io_failed, fmt::format("cannot create '{}': {}", dir.string(), ec.message()));
+  const auto write_failed = [](const std::filesystem::path& target, int error) {
+    return Error(errc::io_failed, fmt::format("cannot write '{}': {}", target.string(), std::strerror(error)));
+  };
+  std::uint64_t inflated = 0;  // counted as read: a declared size can lie
   for (zip_int64_t k = 0; k < n; ++k) {
     const auto i = static_cast<zip_uint64_t>(k);
     zip_stat_t st;
@@ -157,25 +185,38 @@ void extract_zip(const std::filesystem::path& archive, const std::filesystem::pa
         S_ISLNK(attributes >> 16))
       refuse(name, "is a symbolic link, which an FMU must not contain");
     const std::filesystem::path target = dir / name;
+    // An entry "f" and an entry "f/g" cannot both be made: say which, instead of the file
+    // system's bare message.
+    const auto make_folder = [&](const std::filesystem::path& folder) {
+      std::filesystem::create_directories(folder, ec);
+      if (ec)
+        refuse(name, fmt::format("cannot be unpacked: its folder '{}' cannot be made ({}; is there an entry of "
+                                 "that name?)",
+                                 std::filesystem::relative(folder, dir).string(), ec.message()));
+    };
     if (is_dir) {
-      std::filesystem::create_directories(target);
+      make_folder(target);
       continue;
     }
-    std::filesystem::create_directories(target.parent_path());
+    make_folder(target.parent_path());
+    if (std::filesystem::is_directory(target, ec)) refuse(name, "is a file, and a folder of that name is in the archive");
     zip_file_t* f = zip_fopen_index(z.get(), i, 0);
     if (f == nullptr) refuse(name, fmt::format("cannot be opened: {}", zip_strerror(z.get())));
     std::unique_ptr<zip_file_t, int (*)(zip_file_t*)> file(f, &zip_fclose);
-    std::ofstream out(target, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(errc::io_failed, fmt::format("cannot write '{}'", target.string()));
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(std::fopen(target.c_str(), "wb"), &std::fclose);
+    if (!out) throw write_failed(target, errno);
     char buffer[1 << 16];
     for (;;) {
       const zip_int64_t got = zip_fread(file.get(), buffer, sizeof buffer);
       if (got < 0) refuse(name, fmt::format("cannot be read: {}", zip_file_strerror(file.get())));
       if (got == 0) break;
-      out.write(buffer, static_cast<std::streamsize>(got));
+      inflated += static_cast<std::uint64_t>(got);
+      if (inflated > limit) throw Error(errc::bad_input_file, too_large(inflated));
+      if (std::fwrite(buffer, 1, static_cast<std::size_t>(got), out.get()) != static_cast<std::size_t>(got))
+        throw write_failed(target, errno);
     }
-    out.close();
-    if (!out) throw Error(errc::io_failed, fmt::format("cannot write '{}'", target.string()));
+    if (std::fflush(out.get()) != 0) throw write_failed(target, errno);
+    if (std::fclose(out.release()) != 0) throw write_failed(target, errno);
   }
 }
 

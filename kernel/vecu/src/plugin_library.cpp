@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "vecusim/error.hpp"
+#include "vecusim/shared_object.hpp"
 
 namespace vecusim::vecu {
 namespace {
@@ -77,6 +78,7 @@ PluginLibrary PluginLibrary::load(const std::filesystem::path& file, Isolation i
   lib.file_ = file;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) refuse(file, "no such file");
+  if (auto problem = shared_object_problem(file)) refuse(file, *problem);
 
   // The dynamic loader gives every dlopen of one path the same library (counted), so a
   // shared load opens the file itself and a private one a copy of it, in a folder of its

@@ -5,6 +5,7 @@
 //   fmu = "controller.fmu"          # instead of model = "..."; relative to the scenario file
 //   guid = "{...}"                  # optional: refuse an FMU whose GUID is another
 //   params = { k = 2.0 }            # the FMU's parameters (causality parameter), by name
+//   unpack_limit_mib = 1024         # optional: the most the archive may unpack to (default 1 GiB)
 //
 // Construction (while the scenario is built) unpacks the archive into a private temporary
 // folder, reads modelDescription.xml, loads binaries/linux64/<modelIdentifier>.so and
@@ -36,14 +37,16 @@
 #include "vecusim/config.hpp"
 #include "vecusim/fmi/fmu_binary.hpp"
 #include "vecusim/fmi/model_description.hpp"
+#include "vecusim/fmi/zip_archive.hpp"
 
 namespace vecusim::fmi {
 
 class FmuPlant final : public Component {
  public:
-  /// Unpacks, reads, loads and instantiates. Throws vecusim::Error (bad_input_file):
-  /// "FMU '<file>': <what is wrong>".
-  FmuPlant(std::string name, const std::filesystem::path& fmu);
+  /// Unpacks (at most `unpack_limit` bytes), reads, loads and instantiates. Throws
+  /// vecusim::Error (bad_input_file): "FMU '<file>': <what is wrong>", or io_failed when the
+  /// temporary folder cannot be written (a full disk).
+  FmuPlant(std::string name, const std::filesystem::path& fmu, std::uint64_t unpack_limit = default_unpack_limit);
   ~FmuPlant() override;
 
   const ModelDescription& description() const noexcept { return description_; }

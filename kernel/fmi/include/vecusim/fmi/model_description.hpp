@@ -69,9 +69,14 @@ std::string to_xml(const ModelDescription& md);
 /// The deterministic GUID of a model description's interface (see the file comment).
 std::string model_guid(const ModelDescription& md);
 
+/// Whether `s` is a C identifier (letters, digits, '_', not starting with a digit), as FMI
+/// requires of a modelIdentifier: it prefixes the FMU's function names and names its binary.
+bool is_c_identifier(std::string_view s);
+
 /// Reads modelDescription.xml; `source` names it in messages. Throws vecusim::Error
 /// (bad_input_file): "<source>: <what is wrong>" for malformed XML, a missing required
-/// attribute, an unknown enumeration value or a variable that breaks a rule. Attributes
+/// attribute, an unknown enumeration value, a modelIdentifier that is not a C identifier
+/// (it names a file to load: "../x" would lead out of the FMU) or a variable that breaks a rule. Attributes
 /// the importer does not use are ignored.
 ModelDescription parse_model_description(std::string_view xml, const std::string& source);
 

@@ -8,6 +8,7 @@
 // leaves no half-written FMU.
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <optional>
@@ -22,7 +23,8 @@ namespace vecusim::fmi {
 class ZipWriter {
  public:
   /// Starts a new archive at `file` (an existing one is replaced on commit()). Throws
-  /// vecusim::Error (io_failed).
+  /// vecusim::Error (io_failed), also when `file` is a folder or its folder does not exist
+  /// (no folder is created).
   explicit ZipWriter(const std::filesystem::path& file);
   ~ZipWriter();  ///< without commit(): nothing is written
   ZipWriter(const ZipWriter&) = delete;
@@ -51,8 +53,17 @@ std::optional<std::string> check_entry_name(std::string_view name);
 /// The entry names of an archive, in archive order. Throws Error(bad_input_file).
 std::vector<std::string> zip_entry_names(const std::filesystem::path& archive);
 
+/// What extract_zip() unpacks at most, in all entries together, unless told otherwise: an
+/// FMU's binaries and resources are rarely above a few hundred MiB, and a small archive
+/// that inflates to gigabytes (a "zip bomb") must not fill the disk.
+inline constexpr std::uint64_t default_unpack_limit = std::uint64_t{1} << 30;  // 1 GiB
+
 /// Extracts every entry into `dir` (created if needed). Refuses, with Error(bad_input_file)
-/// naming the archive and the entry, anything check_entry_name() refuses and symbolic links.
-void extract_zip(const std::filesystem::path& archive, const std::filesystem::path& dir);
+/// naming the archive and the entry, anything check_entry_name() refuses, symbolic links,
+/// and an archive whose entries hold more than `limit` bytes (checked against the sizes the
+/// archive declares before anything is written, and against the bytes really inflated). A
+/// write that fails (a full disk, say) is Error(io_failed) with the file and the reason.
+void extract_zip(const std::filesystem::path& archive, const std::filesystem::path& dir,
+                 std::uint64_t limit = default_unpack_limit);
 
 }  // namespace vecusim::fmi
