@@ -7,16 +7,6 @@
 
 namespace vecusim::bus {
 
-std::string csv_field(std::string_view text) {
-  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + '"';
-}
-
 void FrameLogFile::open(ResultFiles& results) {
   if (out_ != nullptr) return;
   out_ = &results.open("can_frames.csv");

@@ -49,7 +49,4 @@ class FrameLog {
   std::string bus_name_;
 };
 
-/// A field as CSV writes it: quoted when it holds a comma, quote or line break.
-std::string csv_field(std::string_view text);
-
 }  // namespace vecusim::bus

@@ -1,10 +1,14 @@
 // vecusim: the command line.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "vecusim/config.hpp"
 #include "vecusim/error.hpp"
 
 int main(int argc, char** argv) {
@@ -20,6 +24,15 @@ int main(int argc, char** argv) {
   vecusim::cli::add_attribute_commands(app);
   vecusim::cli::add_fmu_commands(app);
 
+  // CLI11 would say only "A subcommand is required" for a word it does not know.
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    const auto near = vecusim::closest_match(argv[1], names);
+    fmt::print(stderr, "error: unknown command '{}'{} (vecusim --help lists the commands)\n", argv[1],
+               near ? fmt::format("; did you mean '{}'?", *near) : "");
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

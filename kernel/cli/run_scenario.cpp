@@ -78,6 +78,7 @@ RunOutcome run_scenario(const RunRequest& request) {
   RunOutcome outcome;
   outcome.out = request.out.empty() ? std::filesystem::path("results") / settings.name : request.out;
   ResultFiles results(outcome.out);
+  results.discard("summary.json");
 
   const auto wall_start = WallClock::now();
   ProgressPrinter progress(request.progress, settings.stop_time);
@@ -100,6 +101,10 @@ RunOutcome run_scenario(const RunRequest& request) {
   }
   progress.done();
   system->finish();
+  if (outcome.ok && system->finish_failure()) {
+    outcome.ok = false;
+    outcome.message = *system->finish_failure();
+  }
   const double wall = seconds_since(wall_start);
   const TimePoint reached = system->kernel().now();
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "vecusim/csv_text.hpp"
 #include "vecusim/dbc/codec.hpp"
 #include "vecusim/dbc/database.hpp"
 #include "vecusim/error.hpp"
@@ -26,13 +27,6 @@ std::string hex(std::span<const std::uint8_t> bytes) {
   std::string s;
   for (const std::uint8_t b : bytes) s += fmt::format("{:02X}", b);
   return s;
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 struct DecodeOptions {

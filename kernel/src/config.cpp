@@ -1,6 +1,7 @@
 #include "vecusim/config.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -107,7 +108,19 @@ ConfigTable::ConfigTable(const toml::table& table, std::string what, std::string
 const toml::node& ConfigTable::node(std::string_view key) const {
   known_.insert(std::string(key));
   const toml::node* n = table_->get(key);
-  if (n == nullptr) fail(fmt::format("missing key '{}'", key));
+  if (n == nullptr) {
+    // A required key is most often missing because it is misspelt: the misspelling is the
+    // user's mistake, at its own line, so it is what the message names.
+    std::vector<std::string> strangers;
+    for (const auto& [k, v] : *table_)
+      if (!known_.contains(k.str())) strangers.emplace_back(k.str());
+    if (auto typo = closest_match(key, strangers)) {
+      const toml::key& k = table_->find(*typo)->first;
+      config_error(k.source().path ? k.source() : table_->get(*typo)->source(),
+                   fmt::format("{}: unknown key '{}'; did you mean '{}'?", what_, *typo, key));
+    }
+    fail(fmt::format("missing key '{}'", key));
+  }
   return *n;
 }
 
@@ -271,13 +284,29 @@ std::vector<ConfigTable> ConfigTable::tables(std::string_view key) const {
 }
 
 void ConfigTable::finish() const {
-  std::vector<std::string> known(known_.begin(), known_.end());
+  // Every unknown key of the table at once, in file order (a TOML table iterates by name).
+  struct Unknown {
+    const toml::source_region* where;
+    std::string line;
+  };
+  std::vector<Unknown> unknown;
+  const std::vector<std::string> known(known_.begin(), known_.end());
   for (const auto& [key, value] : *table_) {
     if (known_.contains(key.str())) continue;
+    const toml::source_region& where = key.source().path ? key.source() : value.source();
     std::string message = fmt::format("{}: unknown key '{}'", what_, key.str());
     if (auto near = closest_match(key.str(), known)) message += fmt::format("; did you mean '{}'?", *near);
-    config_error(key.source().path ? key.source() : value.source(), message);
+    unknown.push_back({&where, fmt::format("{}: error: {}", to_string(where), message)});
   }
+  if (unknown.empty()) return;
+  std::stable_sort(unknown.begin(), unknown.end(), [](const Unknown& a, const Unknown& b) {
+    return std::tie(a.where->begin.line, a.where->begin.column) < std::tie(b.where->begin.line, b.where->begin.column);
+  });
+  constexpr std::size_t shown = 20;
+  std::string text;
+  for (std::size_t i = 0; i < unknown.size() && i < shown; ++i) text += (i == 0 ? "" : "\n") + unknown[i].line;
+  if (unknown.size() > shown) text += fmt::format("\n({} more unknown keys in {})", unknown.size() - shown, what_);
+  throw Error(errc::bad_scenario, text);
 }
 
 }  // namespace vecusim

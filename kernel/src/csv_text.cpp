@@ -198,4 +198,14 @@ char* write_seconds(char* out, Duration d) noexcept {
   return p + 10 - std::countl_zero(nonzero) / 8;
 }
 
+std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + '"';
+}
+
 }  // namespace vecusim

@@ -12,7 +12,7 @@ SampleRecorder::SampleRecorder(const SignalStore& store, std::vector<SignalId> c
     : store_(store), columns_(std::move(columns)), out_(out) {
   fmt::format_to(std::back_inserter(buffer_), "time_s");
   for (SignalId id : columns_) {
-    fmt::format_to(std::back_inserter(buffer_), ",{}", store_.info(id).name);
+    fmt::format_to(std::back_inserter(buffer_), ",{}", csv_field(store_.info(id).name));
     types_.push_back(store_.info(id).type);
   }
   last_.resize(columns_.size());

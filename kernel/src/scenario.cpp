@@ -1,6 +1,7 @@
 #include "vecusim/scenario.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -8,6 +9,31 @@
 
 namespace vecusim {
 namespace {
+
+// Why `name` cannot be the name of a run's results folder, or empty when it can. A name is
+// joined to "results/", so anything that would lead elsewhere (a separator, "..", an absolute
+// path) or that a file system refuses is out.
+std::string folder_name_problem(std::string_view name) {
+  if (name.empty()) return "is empty";
+  if (name == "." || name == "..") return fmt::format("is '{}', which is not a folder name of its own", name);
+  if (name.size() > 200) return fmt::format("has {} characters; at most 200", name.size());
+  for (const char c : name) {
+    if (c == '/' || c == '\\')
+      return fmt::format("is '{}', which holds a path separator '{}'", name, c);
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return fmt::format("holds the control character 0x{:02X}", static_cast<unsigned>(static_cast<unsigned char>(c)));
+  }
+  return {};
+}
+
+// The results of a run go to results/<name>: --out is the way to write elsewhere.
+void require_folder_name(std::string_view name, const toml::source_region& where, std::string_view what) {
+  const std::string problem = folder_name_problem(name);
+  if (!problem.empty())
+    config_error(where, fmt::format("{} {}; it names the run's results folder (results/<name>), so it must be a "
+                                    "plain folder name (use --out to write elsewhere)",
+                                    what, problem));
+}
 
 [[noreturn]] void parse_failed(const toml::parse_error& e) {
   config_error(e.source(), std::string(e.description()));
@@ -59,13 +85,19 @@ toml::table load_file(const std::filesystem::path& file, std::vector<std::filesy
                       std::vector<std::filesystem::path>& stack, const toml::source_region* included_at) {
   std::error_code ec;
   const auto canonical = std::filesystem::weakly_canonical(file, ec);
-  if (!std::filesystem::is_regular_file(file)) {
-    const std::string msg = fmt::format("cannot open scenario file '{}'", file.string());
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    // A symbolic link loop, a folder, a missing file: said with the reason, never as a bare
+    // filesystem exception.
+    std::string msg = fmt::format("cannot open scenario file '{}'", file.string());
+    if (ec && ec != std::errc::no_such_file_or_directory) msg += fmt::format(": {}", ec.message());
+    else if (std::filesystem::is_directory(file, ec)) msg += ": it is a folder";
     if (included_at) config_error(*included_at, msg);
     throw Error(errc::bad_scenario, fmt::format("error: {}", msg));
   }
   if (std::find(stack.begin(), stack.end(), canonical) != stack.end())
     config_error(*included_at, fmt::format("'{}' includes itself (through {})", file.string(), stack.back().string()));
+  if (included_at != nullptr && std::find(files.begin(), files.end(), canonical) != files.end())
+    return {};  // read already
 
   toml::table table;
   try {
@@ -204,8 +236,15 @@ Scenario Scenario::parse(std::string_view text, std::string source_name, const s
 
 std::string Scenario::name() const {
   if (auto sim = table_.get_as<toml::table>("simulation"))
-    if (auto n = sim->get_as<std::string>("name")) return n->get();
-  return file().stem().string();
+    if (auto n = sim->get_as<std::string>("name")) {
+      require_folder_name(n->get(), n->source(), "[simulation]: name");
+      return n->get();
+    }
+  toml::source_region file_only;
+  file_only.path = std::make_shared<const std::string>(file().string());
+  const std::string stem = file().stem().string();
+  require_folder_name(stem, file_only, "the scenario's file name, the default for [simulation] name,");
+  return stem;
 }
 
 // ---- ModelRegistry ----------------------------------------------------------------------
@@ -241,12 +280,17 @@ SimulationSettings ScenarioBuilder::read_simulation(const Scenario& scenario) {
   if (!root.has("simulation")) root.fail("missing the [simulation] table");
   const ConfigTable sim = root.table("simulation");
   SimulationSettings s;
-  s.name = sim.get_or<std::string>("name", scenario.file().stem().string());
+  sim.get_optional<std::string>("name");  // its type; name() checks the value
+  s.name = scenario.name();
   const Duration stop = sim.get<Duration>("stop_time");
   sim.require(stop > Duration::zero(), "stop_time", "must be positive");
   s.stop_time = time_zero + stop;
   s.system.macro_step = sim.get_or<Duration>("macro_step", std::chrono::milliseconds(1));
   sim.require(s.system.macro_step > Duration::zero(), "macro_step", "must be positive");
+  // The run ends on a macro step: a stop time between two would be a time never simulated.
+  sim.require(stop % s.system.macro_step == Duration::zero(), "stop_time",
+              fmt::format("is {}, which is not a multiple of the macro step ({})", format(stop),
+                          format(s.system.macro_step)));
   s.system.coupling = sim.choice("coupling", {"jacobi", "gauss-seidel"}, 0) == 0 ? Coupling::jacobi
                                                                                   : Coupling::gauss_seidel;
   s.system.step_order = sim.get_or<std::vector<std::string>>("order", {});
@@ -257,7 +301,13 @@ SimulationSettings ScenarioBuilder::read_simulation(const Scenario& scenario) {
   s.system.seed = static_cast<std::uint64_t>(seed);
   if (auto out = sim.optional_table("outputs")) {
     s.system.record.signals = out->get_or<std::vector<std::string>>("signals", {});
+    std::set<std::string_view> listed;
+    for (const std::string& name : s.system.record.signals)
+      if (!listed.insert(name).second) out->fail("signals", fmt::format("lists '{}' twice", name));
     s.system.record.interval = out->get_or<Duration>("interval", Duration::zero());
+    if (out->has("interval"))
+      out->require(s.system.record.interval > Duration::zero(), "interval",
+                   "must be positive (leave it out to record every macro step)");
     out->require(s.system.record.interval >= Duration::zero() &&
                      s.system.record.interval % s.system.macro_step == Duration::zero(),
                  "interval", fmt::format("must be a multiple of the macro step ({})", format(s.system.macro_step)));

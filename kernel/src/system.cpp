@@ -21,6 +21,10 @@ Duration ComponentContext::macro_step() const noexcept { return system_->options
 SignalStore& ComponentContext::signals() noexcept { return system_->signals_; }
 ResultFiles* ComponentContext::results() noexcept { return system_->results_; }
 
+void ComponentContext::fail_at_finish(std::string message) {
+  if (!system_->finish_failure_) system_->finish_failure_ = std::move(message);
+}
+
 SignalId ComponentContext::add_port(std::string_view port, SignalType type, PortDirection direction,
                                     std::uint64_t initial, std::string unit) {
   if (system_->configured_)

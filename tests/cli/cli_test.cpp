@@ -27,6 +27,9 @@ TEST(Cli, VersionAndHelp) {
 TEST(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(vecusim("").exit_code, 2);
   EXPECT_EQ(vecusim("frobnicate").exit_code, 2);
+  EXPECT_EQ(vecusim("frobnicate").out, "error: unknown command 'frobnicate' (vecusim --help lists the commands)\n");
+  EXPECT_EQ(vecusim("rnu x.toml").out,
+            "error: unknown command 'rnu'; did you mean 'run'? (vecusim --help lists the commands)\n");
   EXPECT_EQ(vecusim("run").exit_code, 2);
   EXPECT_EQ(vecusim("run " + chain + " --no-such-flag").exit_code, 2);
 }

@@ -1,5 +1,6 @@
 // Every class of scenario error, with its exact "file:line:col: error: ..." text. Lines and
 // columns are counted by hand in the snippets (1-based, as editors show them).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -47,6 +48,39 @@ TEST(ScenarioErrors, UnknownKeySuggestsTheClosest) {
             "bad.toml:3:3: error: scenario: unknown key 'plnt'; did you mean 'plant'?");
   EXPECT_EQ(build_error("[simulation]\nstop_time = \"1s\"\nfrobnicate = true\n"),
             "bad.toml:3:1: error: [simulation]: unknown key 'frobnicate'");
+}
+
+TEST(ScenarioErrors, AMisspeltRequiredKeyIsNamedWhereItIsWritten) {
+  // The required key is missing because it is misspelt: the message points at the typo.
+  EXPECT_EQ(build_error("[simulation]\nstop_tme = \"1s\"\n"),
+            "bad.toml:2:1: error: [simulation]: unknown key 'stop_tme'; did you mean 'stop_time'?");
+  EXPECT_EQ(build_error("[simulation]\nstop_time = \"1s\"\n[[plant]]\nnmae = \"x\"\nmodel = \"gain\"\n"),
+            "bad.toml:4:1: error: [[plant]] #1: unknown key 'nmae'; did you mean 'name'?");
+}
+
+TEST(ScenarioErrors, EveryUnknownKeyOfATableIsReportedInFileOrder) {
+  // A TOML table iterates its keys by name; the report follows the file.
+  EXPECT_EQ(build_error("[simulation]\nstop_time = \"1s\"\nzeta = 1\nmacro_stpe = \"1ms\"\nalpha = 2\n"),
+            "bad.toml:3:1: error: [simulation]: unknown key 'zeta'\n"
+            "bad.toml:4:1: error: [simulation]: unknown key 'macro_stpe'; did you mean 'macro_step'?\n"
+            "bad.toml:5:1: error: [simulation]: unknown key 'alpha'");
+  std::string many = "[simulation]\nstop_time = \"1s\"\n";
+  for (int i = 0; i < 25; ++i) many += "unknown_" + std::to_string(100 + i) + " = 1\n";
+  const std::string error = build_error(many);
+  EXPECT_EQ(std::count(error.begin(), error.end(), '\n'), 20) << error;
+  EXPECT_TRUE(error.ends_with("\n(5 more unknown keys in [simulation])")) << error;
+  EXPECT_TRUE(error.starts_with("bad.toml:3:1: error: [simulation]: unknown key 'unknown_100'\n")) << error;
+}
+
+TEST(ScenarioErrors, WhatWouldBeSilentlyChangedIsRefused) {
+  // A stop time between two macro steps would end the run at a time never simulated.
+  EXPECT_EQ(build_error("[simulation]\nstop_time = \"10.5ms\"\nmacro_step = \"1ms\"\n"),
+            "bad.toml:2:13: error: [simulation]: 'stop_time' is 10.5ms, which is not a multiple of the macro step (1ms)");
+  EXPECT_EQ(build_error("[simulation]\nstop_time = \"10ms\"\n[simulation.outputs]\ninterval = \"0ms\"\n"),
+            "bad.toml:4:12: error: [simulation.outputs]: 'interval' must be positive (leave it out to record every "
+            "macro step)");
+  EXPECT_EQ(build_error(std::string(chain) + "[simulation.outputs]\nsignals = [\"g.y\", \"src.y\", \"g.y\"]\n"),
+            "bad.toml:14:11: error: [simulation.outputs]: 'signals' lists 'g.y' twice");
 }
 
 TEST(ScenarioErrors, MissingKeyNamesTheTable) {
@@ -237,6 +271,40 @@ TEST_F(ScenarioFiles, MissingAndCyclicIncludes) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), "error: cannot open scenario file '" + (dir_ / "none.toml").string() + "'");
   }
+}
+
+TEST_F(ScenarioFiles, SymbolicLinkLoopsAndFoldersAreSaidAsSuch) {
+  std::filesystem::create_symlink(dir_ / "loop_b.toml", dir_ / "loop_a.toml");
+  std::filesystem::create_symlink(dir_ / "loop_a.toml", dir_ / "loop_b.toml");
+  const auto main = write("main.toml", "include = [\"loop_a.toml\"]\n");
+  for (const auto& [file, expected] :
+       {std::pair{dir_ / "loop_a.toml", "error: cannot open scenario file '" + (dir_ / "loop_a.toml").string() +
+                                             "': Too many levels of symbolic links"},
+        std::pair{main, main.string() + ":1:12: error: cannot open scenario file '" + (dir_ / "loop_a.toml").string() +
+                            "': Too many levels of symbolic links"},
+        std::pair{dir_, "error: cannot open scenario file '" + dir_.string() + "': it is a folder"}}) {
+    try {
+      Scenario::load(file);
+      ADD_FAILURE() << file;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), errc::bad_scenario);
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+  }
+}
+
+TEST_F(ScenarioFiles, AFileIncludedTwiceIsReadOnce) {
+  // A diamond: every level includes the next one twice. Read each time, the bottom file's
+  // [[connect]] would come 2^20 times (and take minutes); read once, it comes once.
+  constexpr int levels = 20;
+  write("level20.toml", "[[connect]]\nfrom = \"src.y\"\nto = \"g.u\"\n");
+  for (int i = levels - 1; i >= 0; --i)
+    write("level" + std::to_string(i) + ".toml",
+          "include = [\"level" + std::to_string(i + 1) + ".toml\", \"level" + std::to_string(i + 1) + ".toml\"]\n");
+  const Scenario s = Scenario::load(dir_ / "level0.toml");
+  ASSERT_NE(s.table().get_as<toml::array>("connect"), nullptr);
+  EXPECT_EQ(s.table().get_as<toml::array>("connect")->size(), 1u);
+  EXPECT_EQ(s.files().size(), static_cast<std::size_t>(levels + 1));
 }
 
 }  // namespace

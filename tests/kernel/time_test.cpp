@@ -25,6 +25,8 @@ TEST(TimeParse, UnitsAreExact) {
   EXPECT_EQ(parse_duration("10ms"), Duration{10'000'000});
   EXPECT_EQ(parse_duration("1.5s"), Duration{1'500'000'000});
   EXPECT_EQ(parse_duration("2min"), Duration{120'000'000'000});
+  EXPECT_EQ(parse_duration(" 10ms "), Duration{10'000'000});  // blanks around the value
+  EXPECT_EQ(parse_duration("\t1 s"), Duration{1'000'000'000});
   EXPECT_EQ(parse_duration("1h"), Duration{3'600'000'000'000});
   EXPECT_EQ(parse_duration("0.1s"), Duration{100'000'000});  // exact: no float on the way
   EXPECT_EQ(parse_duration("0.000000001s"), Duration{1});

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -40,6 +41,26 @@ TEST(VecuCli, ARunnableThatThrowsFailsTheRunCleanly) {
   EXPECT_EQ(summary["message"], message);
   EXPECT_EQ(summary["sim_time_s"], 0.003);
   EXPECT_EQ(summary["vecus"]["thrower"]["tasks"][0]["completions"], 3);  // 0, 1 and 2 ms
+}
+
+TEST(VecuCli, AnExceptionInOnShutdownFailsTheRun) {
+  const auto dir = fresh_dir("vecu-shutdown-throws");
+  const std::pair<int, std::string> cases[] = {{1, "NvM write-back failed"},
+                                               {2, "an exception that is not a std::exception"}};
+  for (const auto& [kind, why] : cases) {
+    const auto scenario =
+        write(dir / "throws.toml", "[simulation]\nstop_time = \"10ms\"\n\n[[vecu]]\nname = \"thrower\"\nplugin = \"" +
+                                       test_plugin("throwing_vecu") + "\"\nparams = { throw_at_ns = 1000000000, shutdown_throws = " +
+                                       std::to_string(kind) + " }\n");
+    const auto r = vecusim("run " + scenario.string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 1) << r.out;
+    const std::string message = "vECU 'thrower' (plug-in 'throwing_vecu') at t=10ms: on_shutdown failed: " + why;
+    EXPECT_NE(r.out.find(message), std::string::npos) << r.out;
+    const auto summary = nlohmann::json::parse(read_file(dir / "out/summary.json"));
+    EXPECT_EQ(summary["status"], "failed");
+    EXPECT_EQ(summary["message"], message);
+    EXPECT_EQ(summary["sim_time_s"], 0.01);
+  }
 }
 
 TEST(VecuCli, ARefusedPluginIsAnInputError) {

@@ -80,6 +80,10 @@ class ComponentContext {
   /// Adds an observable event to the trace hash.
   void trace(std::string_view what);
 
+  /// For finish(), which cannot throw: the run ends as failed with `message` (the first
+  /// such message of the system is kept; a run that failed earlier keeps its own).
+  void fail_at_finish(std::string message);
+
  private:
   System* system_;
   Kernel* kernel_;  // the system's, here so that the calls of every event are inline

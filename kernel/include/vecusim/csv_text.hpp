@@ -10,6 +10,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -17,6 +19,11 @@
 #include "vecusim/time.hpp"
 
 namespace vecusim {
+
+/// A text field as RFC 4180 writes it: as it is, or in double quotes (a quote doubled)
+/// when it holds a comma, a quote or a line break. For names in headers and rows: a
+/// signal "x[1,2]" of an imported FMU stays one column.
+std::string csv_field(std::string_view text);
 
 /// The longest text of a write_ function: a double such as "-2.2250738585072014e-308".
 inline constexpr std::size_t max_number_text = 24;

@@ -15,9 +15,15 @@ namespace vecusim {
 
 class ResultFiles {
  public:
-  /// Creates `dir` if needed; throws vecusim::Error (io_failed) when it cannot.
+  /// Creates `dir` if needed; throws vecusim::Error (io_failed) when it cannot. Nothing in
+  /// the folder is touched: a command writes its own files and removes only what it says.
+  /// The folder is locked while this object lives (flock on `.vecusim.lock`, which names
+  /// the holder's process id): a second command writing into it is refused with io_failed
+  /// saying who holds it, instead of racing on the temporary names.
   explicit ResultFiles(std::filesystem::path dir);
   ~ResultFiles();
+  ResultFiles(const ResultFiles&) = delete;
+  ResultFiles& operator=(const ResultFiles&) = delete;
 
   const std::filesystem::path& dir() const noexcept { return dir_; }
 
@@ -31,6 +37,11 @@ class ResultFiles {
   /// Closes every open file and gives it its final name; throws io_failed on a write error.
   void commit();
 
+  /// Removes the file `name` of an earlier run now, if there is one (throws io_failed when
+  /// it cannot): a run does so with summary.json first, so that an old summary never stands
+  /// beside a run that has not ended.
+  void discard(std::string_view name);
+
   /// Removes those of `names` that were neither opened nor written here: the files of an
   /// earlier run in the same folder that this run does not make, which a report or a
   /// comparison would otherwise take for this run's. Other files in the folder stay.
@@ -43,6 +54,7 @@ class ResultFiles {
     std::unique_ptr<std::ofstream> stream;
   };
   std::filesystem::path dir_;
+  int lock_fd_ = -1;
   std::vector<File> files_;
   std::vector<std::string> written_;  // by write_now()
 };

@@ -10,6 +10,8 @@
 // Tables are merged key by key, the including file winning for plain values; arrays of
 // tables ([[plant]], [[connect]], ...) are concatenated, included files first, except that
 // an element with the `name` of an included file's element refines that element in place.
+// A file is read once: including it again, from anywhere in the same scenario, adds nothing
+// (so a "diamond" of includes costs each file once, and [[connect]] tables are not doubled).
 // Overrides: "--set simulation.stop_time=10s" or "--set plant.vehicle.params.mass_kg=1900"
 // (an element of an array of tables is named by its `name` key or its index). The value is
 // read as TOML and, if it does not parse as TOML, as a string.
@@ -45,7 +47,9 @@ class Scenario {
   const std::filesystem::path& file() const noexcept { return files_.front(); }
   /// The main file and every file it includes, each once, in the order they were read.
   const std::vector<std::filesystem::path>& files() const noexcept { return files_; }
-  /// [simulation].name, or the main file's stem.
+  /// [simulation].name, or the main file's stem. It names the run's results folder
+  /// (results/<name>), so it must be one plain folder name: not empty, not "." or "..",
+  /// without '/', '\\' or control characters; otherwise a located error.
   std::string name() const;
 
  private:

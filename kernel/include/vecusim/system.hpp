@@ -76,8 +76,10 @@ class System {
   void initialize(ResultFiles* results = nullptr);
   /// Runs to `stop`; see Kernel::run_until.
   Kernel::RunResult run_until(TimePoint stop);
-  /// Stage 5, once; never throws.
+  /// Stage 5, once; never throws. A component that fails there says so through
+  /// ComponentContext::fail_at_finish(); finish_failure() then holds its message.
   void finish() noexcept;
+  const std::optional<std::string>& finish_failure() const noexcept { return finish_failure_; }
   /// Stage 6: each component's section of summary.json.
   void report(nlohmann::json& summary) const;
   std::string summary_text() const;
@@ -107,6 +109,7 @@ class System {
   std::unique_ptr<Mf4Recorder> mf4_recorder_;
   std::vector<std::uint32_t> sample_order_;   // slots by signal name, for the trace hash
   ResultFiles* results_ = nullptr;
+  std::optional<std::string> finish_failure_;
   bool configured_ = false;
   bool initialized_ = false;
   bool finished_ = false;

@@ -43,6 +43,7 @@ inline constexpr TimePoint time_zero{};
 /// Parses "<decimal><unit>" with unit ns, us, ms, s, min or h, and an optional sign.
 /// Throws vecusim::Error (errc::bad_value) for an unknown or missing unit, a malformed
 /// number, digits below one nanosecond ("1.5ns") and values outside the int64 range.
+/// Blanks around the value are ignored (" 10ms " is 10 ms).
 Duration parse_duration(std::string_view text);
 
 /// Prints a duration so that parse_duration() gives it back exactly: whole minutes as

@@ -211,14 +211,20 @@ void VecuComponent::init_plugin(ComponentContext& ctx) {
   }
 }
 
-void VecuComponent::finish(ComponentContext& /*ctx*/) noexcept {
+void VecuComponent::finish(ComponentContext& ctx) noexcept {
   if (host_->stage == HostState::Stage::done || instance_ == nullptr) return;
   const bool was_initialized = host_->stage == HostState::Stage::running;
   host_->stage = HostState::Stage::done;
   if (!was_initialized) return;
   if (library_.api().shutdown(instance_) != VECU_OK) {
     const char* why = library_.api().last_error(instance_);
-    shutdown_error_ = why != nullptr ? why : "shutdown failed";
+    shutdown_error_ = why != nullptr && *why != '\0' ? why : "shutdown failed";
+    try {
+      ctx.fail_at_finish(fmt::format("vECU '{}' (plug-in '{}') at t={}: on_shutdown failed: {}", name(),
+                                     library_.name(), format(ctx.now()), shutdown_error_));
+    } catch (...) {
+      // Out of memory for the message: the summary still has shutdown_error.
+    }
   }
 }
 
