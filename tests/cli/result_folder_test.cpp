@@ -78,7 +78,8 @@ TEST(ResultFolder, ANameFromTheCommandLineOrForAttributeIsCheckedToo) {
                           0),
             0u)
       << set.out;
-  const auto attribute = run_in(cwd, fmt::format("attribute {} --set simulation.name=../../victim", chain));
+  const std::string sil = std::string(VECUSIM_SOURCE_DIR) + "/configs/recuperation_sil.toml";
+  const auto attribute = run_in(cwd, fmt::format("attribute {} --set simulation.name=../../victim", sil));
   EXPECT_EQ(attribute.exit_code, 2) << attribute.out;
   EXPECT_NE(attribute.out.find("which holds a path separator"), std::string::npos) << attribute.out;
   expect_untouched(victim);

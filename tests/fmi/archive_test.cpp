@@ -330,6 +330,7 @@ port = "ramp.y"
 )");
   const auto run = vecusim("run " + (src / "scenarios/main.toml").string() + " -q --out " + (dir / "run").string());
   ASSERT_EQ(run.exit_code, 0) << run.out;
+  std::filesystem::create_directories(dir / "made");
   const auto fmu_file = export_fmu(src / "scenarios/main.toml", dir / "made" / "moved.fmu");
   const auto names = entries(fmu_file);
   for (const char* expected : {"resources/scenario/scenarios/main.toml", "resources/scenario/common/bus.toml",

@@ -487,6 +487,7 @@ port = "inner.y"
 name = "y"
 )");
   export_fmu(dir / "inner.toml", dir / "inner.fmu");
+  std::filesystem::create_directories(dir / "out");
   export_fmu(dir / "outer.toml", dir / "out" / "outer.fmu");
   std::filesystem::remove(dir / "inner.fmu");
   TestFmu fmu(dir / "out" / "outer.fmu", dir / "unpacked");

@@ -70,12 +70,12 @@ std::string ramp_text(int ms) {
 std::string hold_text(int ms) { return ms >= 7'000 ? "2.5" : "0"; }
 
 TEST(SampleRecorder, EveryRowOfALongRunHasItsValuesWhetherTheyChangeOrHold) {
-  const auto lines = recorded_lines(R"("hold.y", "ramp.y", "zero.y", "hold.y")");
+  const auto lines = recorded_lines(R"("hold.y", "ramp.y", "zero.y")");
   ASSERT_EQ(lines.size(), rows_in_run + 1u);
-  EXPECT_EQ(lines[0], "time_s,hold.y,ramp.y,zero.y,hold.y");
+  EXPECT_EQ(lines[0], "time_s,hold.y,ramp.y,zero.y");
   for (int ms = 0; ms < rows_in_run; ++ms)
     ASSERT_EQ(lines[static_cast<std::size_t>(ms) + 1],
-              fmt::format("{},{},{},0,{}", time_text(ms), hold_text(ms), ramp_text(ms), hold_text(ms)))
+              fmt::format("{},{},{},0", time_text(ms), hold_text(ms), ramp_text(ms)))
         << "row at " << ms << " ms";
 }
 

@@ -96,7 +96,7 @@ TEST(Com, ScaledSignalsAreQuantizedToTheirResolution) {
 TEST(Com, OnChangeAndMixedTransmission) {
   const std::string hold = "signals = [ { port = \"tx_hold\", start_bit = 0, length = 16 } ]";
   const std::string count = "signals = [ { port = \"tx_count\", start_bit = 0, length = 16 } ]";
-  auto system = build(header("10500us") + probe("tx", "{ hold = 7.0 }") +
+  auto system = build(header("11ms") + probe("tx", "{ hold = 7.0 }") +
                       tx_pdu("Hold", 0x101, "tx_mode = \"on-change\"", hold) +
                       tx_pdu("Count", 0x102, "tx_mode = \"on-change\"", count) +
                       tx_pdu("Mixed", 0x103, "tx_mode = \"mixed\"\nperiod = \"5ms\"", hold));
