@@ -1,5 +1,5 @@
 vecusim_add_test(trace_tests
-  SOURCES support.cpp candump_test.cpp asc_test.cpp blf_test.cpp robustness_test.cpp
+  SOURCES support.cpp candump_test.cpp asc_test.cpp blf_test.cpp robustness_test.cpp round_trip_test.cpp
   LIBS vecusim::trace fmt::fmt)
 
 # Every trace this project writes, read back by python-can and by can-utils' log2asc and

@@ -2,6 +2,7 @@
 // round trips and the errors for malformed lines.
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "support.hpp"
@@ -181,9 +182,141 @@ TEST(Asc, MalformedFrameLinesSayWhichAndWhy) {
   EXPECT_EQ("t.asc:3: error: channel '0' is not a channel number (1, 2, ...)", error_of(head + "   1.0 0  123 Rx d 0\n"));
   EXPECT_EQ("t.asc:3: error: 10 data bytes is not a CAN FD length",
             error_of(head + "   1.0 CANFD 1 Rx 456 1 0 9 10 00 01 02 03 04 05 06 07 08 09 0 0 3000 0 0 0 0 0\n"));
-  EXPECT_EQ("t.asc:3: error: DLC a does not match data length 12",
+  EXPECT_EQ("t.asc:3: error: DLC A does not match data length 12 (a CAN FD DLC A means 16 bytes)",
             error_of(head + "   1.0 CANFD 1 Rx 456 1 0 a 12 00 01 02 03 04 05 06 07 08 09 0A 0B 0 0 3000 0 0 0 0 0\n"));
   EXPECT_EQ("t.asc:2: error: expected 'base hex' or 'base dec', found 'base oct'", error_of("date x\nbase oct\n"));
+}
+
+// CANoe's CANFD line: DLC as one hex digit, data length in decimal. The example is a
+// CANoe log line of a 64-byte frame whose flags field is 0: 64 bytes can only be CAN FD.
+TEST(Asc, CanFdLineWithSixtyFourBytesAndHexDlc) {
+  std::string data;
+  for (int i = 1; i <= 64; ++i) data += fmt::format(" {:02X}", i);
+  const std::string line = "   30.506898 CANFD   4 Rx        4EE                                   0 0 f 64" + data +
+                           "    1331984 11 0 46500250 460a0250 20011736 20010205\n";
+  for (const std::string base : {"hex", "dec"}) {
+    const auto dec_data = [&] {
+      std::string d;
+      for (int i = 1; i <= 64; ++i) d += fmt::format(" {}", i);
+      return d;
+    };
+    const std::string text =
+        base == "hex" ? line
+                      : "   30.506898 CANFD   4 Rx        1262  0 0 f 64" + dec_data() + "    1331984 11 0 0 0 0 0 0\n";
+    const auto r = read_text("base " + base + "  timestamps absolute\n" + text);
+    ASSERT_EQ(1u, r.size()) << base;
+    EXPECT_TRUE(r[0].frame.fd);
+    EXPECT_FALSE(r[0].frame.brs);
+    EXPECT_FALSE(r[0].frame.esi);
+    EXPECT_EQ(15, r[0].frame.dlc);
+    EXPECT_EQ(3, r[0].channel);
+    EXPECT_EQ(bus::CanId::standard(0x4EE), r[0].frame.id);
+    ASSERT_EQ(64u, r[0].frame.length());
+    EXPECT_EQ(1, r[0].frame.data[0]);
+    EXPECT_EQ(64, r[0].frame.data[63]);
+    EXPECT_EQ(Duration(1331984), r[0].frame_duration);
+  }
+  // "15" is not a DLC: a DLC is one hex digit (0x15 would be 21).
+  EXPECT_EQ("t.asc:2: error: DLC '15' is not a hex digit 0..F",
+            error_of("base hex  timestamps absolute\n   1.0 CANFD 1 Rx 4EE 0 0 15 64" + data + " 0 0 1000 0 0 0 0 0\n"));
+}
+
+// The BRS and ESI columns decide; the flags field's copies of them are not read.
+TEST(Asc, BrsAndEsiComeFromTheirColumns) {
+  const auto r = read_text(
+      "base hex  timestamps absolute\n"
+      "   1.0 CANFD 1 Rx 456 0 0 9 12 00 01 02 03 04 05 06 07 08 09 0A 0B 0 0 7000 0 0 0 0 0\n"
+      "   1.1 CANFD 1 Rx 456 1 1 9 12 00 01 02 03 04 05 06 07 08 09 0A 0B 0 0 1000 0 0 0 0 0\n"
+      "   1.2 CANFD 1 Rx 456 1 0 8 8 00 01 02 03 04 05 06 07 0 0 0 0 0 0 0 0\n");  // BRS: CAN FD whatever FDF says
+  ASSERT_EQ(3u, r.size());
+  EXPECT_TRUE(r[0].frame.fd);
+  EXPECT_FALSE(r[0].frame.brs);
+  EXPECT_FALSE(r[0].frame.esi);
+  EXPECT_TRUE(r[1].frame.brs);
+  EXPECT_TRUE(r[1].frame.esi);
+  EXPECT_TRUE(r[2].frame.fd);
+  EXPECT_TRUE(r[2].frame.brs);
+  EXPECT_EQ(8u, r[2].frame.length());
+}
+
+// A CANFD line with the remote flag and without FDF is a classical remote frame (CAN FD
+// has none); it is written back as a classical remote line.
+TEST(Asc, RemoteFrameInCanFdLineIsAClassicalRemoteFrame) {
+  const std::string head = "base hex  timestamps absolute\n";
+  const auto r = read_text(head + "   1.0 CANFD 2 Tx 7DF 0 0 8 0 100000 130 10 0 0 0 0 0\n");
+  ASSERT_EQ(1u, r.size());
+  EXPECT_FALSE(r[0].frame.fd);
+  EXPECT_TRUE(r[0].frame.remote);
+  EXPECT_EQ(8, r[0].frame.dlc);
+  EXPECT_EQ(1, r[0].channel);
+  EXPECT_EQ(Direction::tx, r[0].direction);
+  std::ostringstream out;
+  AscWriter w(out, {});
+  w.write(r[0]);
+  w.close();
+  EXPECT_NE(std::string::npos, out.str().find("   1.000000 2  7DF             Tx   r 8  Length = 100000 BitCount = 130"));
+  EXPECT_EQ(r, read_text(out.str()));
+
+  EXPECT_EQ("t.asc:2: error: flags 1010 mark a remote frame, which CAN FD does not have (FDF is set)",
+            error_of(head + "   1.0 CANFD 1 Rx 7DF 0 0 8 0 100000 130 1010 0 0 0 0 0\n"));
+  EXPECT_EQ("t.asc:2: error: flags 10 mark a remote frame, which CAN FD does not have (the line holds CAN FD content)",
+            error_of(head + "   1.0 CANFD 1 Rx 7DF 1 0 8 0 100000 130 10 0 0 0 0 0\n"));
+  EXPECT_EQ("t.asc:2: error: a remote frame carries no data, the line has 2 bytes",
+            error_of(head + "   1.0 CANFD 1 Rx 7DF 0 0 2 2 01 02 100000 130 10 0 0 0 0 0\n"));
+}
+
+// Classical lines: the DLC is hex; a value above F is a CAN FD data length in hex that
+// some writers put there ("d 40": 64 bytes); DLC F with 64 bytes is CAN FD as well.
+TEST(Asc, ClassicalLinesWithMoreThanEightBytes) {
+  std::string data64;
+  for (int i = 0; i < 64; ++i) data64 += fmt::format(" {:02X}", i);
+  const std::string head = "base hex  timestamps absolute\n";
+  const auto r = read_text(head + "   1.0 1  123 Rx d 40" + data64 + "\n" +      //
+                           "   1.1 1  123 Rx d F" + data64 + "\n" +              //
+                           "   1.2 1  124 Rx d F 01 02 03 04 05 06 07 08\n" +     // classical DLC 15
+                           "   1.3 1  125 Rx d 14 00 01 02 03 04 05 06 07 08 09 0A 0B 0C 0D 0E 0F 10 11 12 13\n");
+  ASSERT_EQ(4u, r.size());
+  for (int i : {0, 1}) {
+    EXPECT_TRUE(r[i].frame.fd) << i;
+    EXPECT_FALSE(r[i].frame.brs) << i;
+    EXPECT_EQ(15, r[i].frame.dlc) << i;
+    EXPECT_EQ(63, r[i].frame.data[63]) << i;
+  }
+  EXPECT_FALSE(r[2].frame.fd);
+  EXPECT_EQ(15, r[2].frame.dlc);
+  EXPECT_EQ(8u, r[2].frame.length());
+  EXPECT_TRUE(r[3].frame.fd);  // 0x14 = 20 bytes: CAN FD DLC B
+  EXPECT_EQ(11, r[3].frame.dlc);
+
+  EXPECT_EQ("t.asc:2: error: '15' after 'd' is neither a DLC (0..F) nor a CAN FD data length in hex (10, 14, 18, 20, "
+            "30 or 40)",
+            error_of(head + "   1.0 1  123 Rx d 15 01\n"));
+  EXPECT_EQ("t.asc:2: error: data length 40 (hex) needs 64 data bytes, found 8",
+            error_of(head + "   1.0 1  123 Rx d 40 01 02 03 04 05 06 07 08\n"));
+  EXPECT_EQ("t.asc:2: error: DLC 8 needs 8 data bytes, found 12",
+            error_of(head + "   1.0 1  123 Rx d 8 00 01 02 03 04 05 06 07 08 09 0A 0B\n"));
+}
+
+// A line of the trigger block that does not start with its time is not skipped.
+TEST(Asc, LinesWithoutATimeAreErrors) {
+  const std::string head = "date Thu Jan 01 12:00:00.000 am 2026\nbase hex  timestamps absolute\n";
+  EXPECT_EQ("t.asc:3: error: expected an event line starting with its time in seconds (such as 1.234567), found "
+            "'nan 1  123 Rx d 0'",
+            error_of(head + "   nan 1  123 Rx d 0\n"));
+  EXPECT_EQ("t.asc:4: error: expected an event line starting with its time in seconds (such as 1.234567), found "
+            "'1e300 1  123 Rx d 0'",
+            error_of(head + "   1.0 1  123 Rx d 0\n   1e300 1  123 Rx d 0\n"));
+  // Random bytes are not an empty trace. The generator is fixed, so the bytes are too.
+  std::string noise;
+  std::uint32_t x = 12345;
+  for (int i = 0; i < 100'000; ++i) {
+    x = x * 1103515245u + 12345u;
+    noise += static_cast<char>(x >> 24);
+  }
+  const std::string message = error_of(noise);
+  EXPECT_NE(std::string::npos, message.find("error: expected an event line starting with its time")) << message;
+  EXPECT_NE(std::string::npos, message.find("\\x")) << message;  // unprintable bytes shown as \xNN
+  EXPECT_TRUE(read_text(head).empty());  // a header alone is an empty trace
 }
 
 TEST(Asc, DatesOfOtherToolsAreRead) {

@@ -243,6 +243,67 @@ TEST(Blf, ReadsHandAssembledObjects) {
   EXPECT_FALSE(reader.next(r));
 }
 
+// A file with the 144-byte header and `objects` in one stored (uncompressed) container.
+std::string stored_file(const std::string& objects) {
+  Le file;
+  file.text("LOGG").u32(144).zeros(136);
+  file.text("LOBJ").u16(16).u16(1).u32(32 + objects.size()).u32(10);
+  file.u16(0).zeros(6).u32(objects.size()).zeros(4).text(objects);
+  return file.str();
+}
+
+// CAN_FD_MESSAGE_64 with DLC 15 and 64 valid bytes: `area` bytes of data after the 40 bytes
+// of fields, filled with 1, 2, 3, ...
+std::string fd64_object(std::size_t area, std::uint32_t raw_id = 0x123, std::uint64_t ns = 1000) {
+  Le o;
+  const std::size_t size = 32 + 40 + area;
+  o.text("LOBJ").u16(32).u16(1).u32(size).u32(101);
+  o.u32(2).u16(0).u16(0).u64(ns);
+  o.u8(1).u8(15).u8(64).u8(0).u32(raw_id).u32(0).u32(0x1000);
+  o.u32(0).u32(0).u32(0).u32(0).u16(0).u8(0).u8(0).u32(0);
+  for (std::size_t i = 0; i < area; ++i) o.u8(i + 1);
+  o.zeros(size % 4);
+  return o.str();
+}
+
+TEST(Blf, CanFdDataAreaOtherThanTheValidBytes) {
+  // A larger area: the 64 valid bytes are read, the rest skipped, the next object found.
+  const auto larger = read_bytes(stored_file(fd64_object(88) + fd64_object(64, 0x124, 2000)));
+  ASSERT_EQ(2u, larger.size());
+  EXPECT_EQ(64u, larger[0].frame.length());
+  EXPECT_EQ(1, larger[0].frame.data[0]);
+  EXPECT_EQ(64, larger[0].frame.data[63]);
+  EXPECT_EQ(bus::CanId::standard(0x124), larger[1].frame.id);
+  EXPECT_EQ(TimePoint(2us), larger[1].time);
+  // A smaller area than the valid bytes: what is there, then zeros (as Vector's reader).
+  const auto smaller = read_bytes(stored_file(fd64_object(48)));
+  ASSERT_EQ(1u, smaller.size());
+  EXPECT_EQ(64u, smaller[0].frame.length());
+  EXPECT_EQ(48, smaller[0].frame.data[47]);
+  EXPECT_EQ(0, smaller[0].frame.data[48]);
+  EXPECT_EQ(0, smaller[0].frame.data[63]);
+}
+
+TEST(Blf, IdsThatFitNoFormatAreRefusedNotMasked) {
+  Le classic;
+  classic.text("LOBJ").u16(32).u16(1).u32(56).u32(86);
+  classic.u32(2).u16(0).u16(0).u64(0);
+  classic.u16(1).u8(0).u8(2).u32(0x4444444).zeros(8).u32(0).u8(0).u8(0).u16(0);
+  // The container starts at byte 144, its objects at 176; the classical one is the second.
+  EXPECT_EQ("t.blf: byte 144: error: in this LOG_CONTAINER, at uncompressed offset 136: CAN id 0x4444444 does not fit "
+            "in 11 bits (the extended flag, bit 31 of the id field, is clear)",
+            error_of(stored_file(fd64_object(64) + classic.str())));
+  EXPECT_EQ("t.blf: byte 144: error: in this LOG_CONTAINER, at uncompressed offset 0: CAN id 0x800 does not fit in 11 "
+            "bits (the extended flag, bit 31 of the id field, is clear)",
+            error_of(stored_file(fd64_object(64, 0x800))));
+  EXPECT_EQ("t.blf: byte 144: error: in this LOG_CONTAINER, at uncompressed offset 0: CAN id 0x7FFFFFFF does not fit "
+            "in 29 bits",
+            error_of(stored_file(fd64_object(64, 0xFFFFFFFF))));
+  // The largest ids of both formats are kept.
+  EXPECT_EQ(bus::CanId::standard(0x7FF), read_bytes(stored_file(fd64_object(64, 0x7FF)))[0].frame.id);
+  EXPECT_EQ(bus::CanId::extended_id(0x1FFFFFFF), read_bytes(stored_file(fd64_object(64, 0x9FFFFFFF)))[0].frame.id);
+}
+
 TEST(Blf, WriterNeedsASeekableStreamAndTimesAfterTheStart) {
   std::ostringstream out;
   BlfWriter w(out, {});

@@ -180,18 +180,47 @@ bool AscReader::next(TraceRecord& r) {
 
 bool AscReader::event(std::string_view text, TraceRecord& r) {
   const auto words = detail::split_words(text);
-  if (words.size() < 3) return false;
-  auto ns = detail::parse_seconds(words[0]);
-  if (!ns || words[0].find('.') == std::string_view::npos) return false;  // not an event line
+  if (words.empty()) return false;
+  // Every line of the trigger block starts with its time; one that does not is not ASC
+  // (or a damaged line), and skipping it would lose it without a word.
+  auto ns = words[0].find('.') == std::string_view::npos ? std::nullopt : detail::parse_seconds(words[0]);
+  if (!ns)
+    fail(fmt::format("expected an event line starting with its time in seconds (such as 1.234567), found '{}'",
+                     detail::excerpt(text)));
   if (relative_) {
     if (__builtin_add_overflow(*ns, previous_, &*ns)) fail("the sum of the relative timestamps overflows");
     previous_ = *ns;
   }
+  if (words.size() < 3) return false;
   r = TraceRecord{};
   r.time = TimePoint(Duration(*ns));
   if (words[1] == "CANFD") return fd_frame(text, r);
   if (!all_digits(words[1])) return false;  // another bus or event type
   return classic_frame(text, r);
+}
+
+std::uint8_t AscReader::dlc_code(std::string_view text) const {
+  // One hex digit in both line kinds, whatever the "base" line says.
+  const auto v = detail::parse_hex(text);
+  if (!v || *v > 15) fail(fmt::format("DLC '{}' is not a hex digit 0..F", text));
+  return static_cast<std::uint8_t>(*v);
+}
+
+std::size_t AscReader::data_bytes(const std::vector<std::string_view>& words, std::size_t from) const {
+  std::size_t n = 0;
+  for (std::size_t i = from; i < words.size(); ++i, ++n) {
+    const std::optional<std::uint64_t> v =
+        base_ == 16 ? std::optional<std::uint64_t>(detail::parse_hex(words[i])) : detail::parse_decimal(words[i]);
+    if (!v || *v > 0xFF || words[i].size() > (base_ == 16 ? 2u : 3u)) break;
+  }
+  return n;
+}
+
+void AscReader::not_a_data_byte(std::string_view word) const {
+  const auto v = base_ == 16 ? detail::parse_hex(word) : std::nullopt;
+  if (base_ == 16 && !v) fail(fmt::format("data byte '{}' is not a hex number", word));
+  if (base_ == 10 && !detail::parse_decimal(word)) fail(fmt::format("data byte '{}' is not a decimal number", word));
+  fail(fmt::format("data byte '{}' is above 0xFF", word));
 }
 
 std::uint16_t AscReader::channel(std::string_view text) const {
@@ -219,24 +248,32 @@ bool AscReader::classic_frame(std::string_view text, TraceRecord& r) {
   std::size_t k = 5;
   if (w[4] == "r" || w[4] == "R") {
     f.remote = true;
-    if (w.size() > k && w[k] != "Length") {
-      const std::uint32_t dlc = number(w[k], "DLC", true);
-      if (dlc > 15) fail(fmt::format("DLC {} is above 15", dlc));
-      f.dlc = static_cast<std::uint8_t>(dlc);
-      ++k;
-    }
+    if (w.size() > k && w[k] != "Length") f.dlc = dlc_code(w[k++]);
   } else if (w[4] == "d" || w[4] == "D") {
     if (w.size() <= k) fail("expected the DLC after 'd'");
-    const std::uint32_t dlc = number(w[k++], "DLC", true);
-    if (dlc > 15) fail(fmt::format("DLC {} is above 15", dlc));
-    f.dlc = static_cast<std::uint8_t>(dlc);
-    const std::size_t n = bus::dlc_to_length(f.dlc, false);
-    for (std::size_t i = 0; i < n; ++i, ++k) {
-      if (k >= w.size()) fail(fmt::format("DLC {} needs {} data bytes, found {}", f.dlc, n, i));
-      const std::uint32_t b = number(w[k], "data byte", true);
-      if (b > 0xFF) fail(fmt::format("data byte '{}' is above 0xFF", w[k]));
-      f.data[i] = static_cast<std::uint8_t>(b);
+    const std::string_view code = w[k++];
+    const std::size_t given = data_bytes(w, k);
+    const auto value = detail::parse_hex(code);
+    if (value && *value > 15) {
+      // Some writers put a CAN FD frame's data length (hex) where the DLC goes.
+      const auto fd_code = bus::length_to_dlc(*value, true);
+      if (!fd_code || *value <= 8)
+        fail(fmt::format("'{}' after 'd' is neither a DLC (0..F) nor a CAN FD data length in hex (10, 14, 18, 20, 30 or 40)",
+                         code));
+      if (given != *value) fail(fmt::format("data length {:X} (hex) needs {} data bytes, found {}", *value, *value, given));
+      f.fd = true;
+      f.dlc = *fd_code;
+    } else {
+      f.dlc = dlc_code(code);
+      const std::size_t n = bus::dlc_to_length(f.dlc, false);
+      if (given > n && f.dlc > 8 && given == bus::dlc_to_length(f.dlc, true))
+        f.fd = true;  // a CAN FD frame written as a classical line: its bytes say so
+      else if (given != n) {
+        if (given < n && k + given < w.size() && w[k + given] != "Length") not_a_data_byte(w[k + given]);
+        fail(fmt::format("DLC {:X} needs {} data bytes, found {}", f.dlc, n, given));
+      }
     }
+    for (std::size_t i = 0; i < f.length(); ++i, ++k) f.data[i] = static_cast<std::uint8_t>(number(w[k], "data byte", true));
   } else {
     fail(fmt::format("expected 'd' (data) or 'r' (remote) after the direction, found '{}'", w[4]));
   }
@@ -280,40 +317,50 @@ bool AscReader::fd_frame(std::string_view text, TraceRecord& r) {
   const auto esi = w[k++];
   if ((brs != "0" && brs != "1") || (esi != "0" && esi != "1"))
     fail(fmt::format("expected BRS and ESI as 0 or 1, found '{}' '{}'", brs, esi));
-  const std::optional<std::uint32_t> dlc = number(w[k], "DLC", true);
-  if (*dlc > 15) fail(fmt::format("DLC '{}' is not 0..f", w[k]));
-  ++k;
+  const std::uint8_t dlc = dlc_code(w[k++]);
   const auto length = detail::parse_decimal(w[k]);
-  if (!length || *length > 64) fail(fmt::format("data length '{}' is not 0..64", w[k]));
+  if (!length || *length > 64) fail(fmt::format("data length '{}' is not 0..64 (decimal)", w[k]));
   ++k;
-  if (k + *length > w.size()) fail(fmt::format("data length {} but only {} data bytes", *length, w.size() - k));
-  for (std::size_t i = 0; i < *length; ++i, ++k) {
-    const std::uint32_t b = number(w[k], "data byte", true);
-    if (b > 0xFF) fail(fmt::format("data byte '{}' is above 0xFF", w[k]));
-    f.data[i] = static_cast<std::uint8_t>(b);
+  if (const std::size_t given = data_bytes(w, k); given < *length) {
+    // A number here is the frame duration that follows the data; anything else a bad byte.
+    if (k + given < w.size() && !all_digits(w[k + given])) not_a_data_byte(w[k + given]);
+    fail(fmt::format("data length {} but only {} data bytes", *length, given));
   }
-  std::uint32_t flags = asc_fdf;
+  for (std::size_t i = 0; i < *length; ++i, ++k) f.data[i] = static_cast<std::uint8_t>(number(w[k], "data byte", true));
+  std::optional<std::uint32_t> flags;
   if (k + 2 < w.size()) {
     r.frame_duration = Duration(static_cast<std::int64_t>(detail::parse_decimal(w[k]).value_or(0)));
     r.bit_count = static_cast<std::uint32_t>(detail::parse_decimal(w[k + 1]).value_or(0));
-    const auto parsed = detail::parse_hex(w[k + 2]);
-    if (!parsed) fail(fmt::format("flags '{}' are not a hex number", w[k + 2]));
-    flags = *parsed;
+    flags = detail::parse_hex(w[k + 2]);
+    if (!flags) fail(fmt::format("flags '{}' are not a hex number", w[k + 2]));
   }
-  f.fd = (flags & asc_fdf) != 0;
+  // The BRS and ESI columns are what the format defines for them; the flags field's copies
+  // of those bits are not read. The flags say whether the frame is CAN FD (FDF) or a
+  // classical frame logged in CAN FD mode, unless the line holds what only CAN FD has
+  // (more than 8 bytes, BRS or ESI set): then it is CAN FD, whatever the flags say.
+  const bool fd_content = *length > 8 || brs == "1" || esi == "1";
+  f.fd = !flags || (*flags & asc_fdf) != 0 || fd_content;
+  const bool remote = flags && (*flags & asc_remote) != 0;
   if (f.fd) {
-    f.brs = brs == "1" || (flags & asc_brs);
-    f.esi = esi == "1" || (flags & asc_esi);
+    if (remote)
+      fail(fmt::format("flags {:X} mark a remote frame, which CAN FD does not have ({})", *flags,
+                       fd_content ? "the line holds CAN FD content" : "FDF is set"));
+    f.brs = brs == "1";
+    f.esi = esi == "1";
     const auto code = bus::length_to_dlc(*length, true);
     if (!code) fail(fmt::format("{} data bytes is not a CAN FD length", *length));
-    if (*code != *dlc) fail(fmt::format("DLC {:x} does not match data length {}", *dlc, *length));
+    if (*code != dlc)
+      fail(fmt::format("DLC {:X} does not match data length {} (a CAN FD DLC {:X} means {} bytes)", dlc, *length, dlc,
+                       bus::dlc_to_length(dlc, true)));
     f.dlc = *code;
   } else {
-    // A classical frame in CAN FD format.
-    f.remote = (flags & asc_remote) != 0;
-    if (!f.remote && *length != bus::dlc_to_length(static_cast<std::uint8_t>(*dlc), false))
-      fail(fmt::format("DLC {:x} does not match data length {}", *dlc, *length));
-    f.dlc = static_cast<std::uint8_t>(*dlc);
+    // A classical frame in CAN FD format; a remote one carries only its DLC.
+    f.remote = remote;
+    f.dlc = dlc;
+    if (remote && *length != 0) fail(fmt::format("a remote frame carries no data, the line has {} bytes", *length));
+    if (!remote && *length != bus::dlc_to_length(dlc, false))
+      fail(fmt::format("DLC {:X} does not match data length {} (a classical DLC {:X} means {} bytes)", dlc, *length, dlc,
+                       bus::dlc_to_length(dlc, false)));
   }
   return true;
 }

@@ -105,10 +105,6 @@ WallTime from_system_time(const std::uint8_t* p) {
   return detail::from_civil(c).value_or(WallTime{});
 }
 
-bus::CanId can_id(std::uint32_t raw) {
-  return (raw & id_extended) ? bus::CanId::extended_id(raw & 0x1FFF'FFFFu) : bus::CanId::standard(raw & 0x7FFu);
-}
-
 std::uint32_t raw_id(const bus::CanId& id) { return id.value | (id.extended ? id_extended : 0u); }
 
 }  // namespace
@@ -366,6 +362,15 @@ bool BlfReader::parse_object(std::size_t at, std::size_t size, TraceRecord& r) {
   auto need = [&](std::size_t bytes, std::string_view name) {
     if (n < bytes) fail_inner(at, fmt::format("{} object has {} bytes of fields, needs {}", name, n, bytes));
   };
+  // Bit 31 says 29 bits; an id that does not fit its format is refused, never masked.
+  auto can_id = [&](std::uint32_t raw) {
+    const bool extended = (raw & id_extended) != 0;
+    const std::uint32_t value = raw & ~id_extended;
+    if (value > (extended ? 0x1FFF'FFFFu : 0x7FFu))
+      fail_inner(at, fmt::format("CAN id 0x{:X} does not fit in {} bits{}", value, extended ? 29 : 11,
+                                 extended ? "" : " (the extended flag, bit 31 of the id field, is clear)"));
+    return extended ? bus::CanId::extended_id(value) : bus::CanId::standard(value);
+  };
 
   r = TraceRecord{};
   r.time = TimePoint(Duration(ns));
@@ -419,10 +424,12 @@ bool BlfReader::parse_object(std::size_t at, std::size_t size, TraceRecord& r) {
       r.frame.brs = r.frame.fd && (fd_flags & fd64_brs);
       r.frame.esi = r.frame.fd && (fd_flags & fd64_esi);
       r.frame.remote = !r.frame.fd && (fd_flags & fd64_remote);
-      if (r.frame.length() > valid || 40u + valid > n)
-        fail_inner(at, fmt::format("CAN_FD_MESSAGE_64 with DLC {} has {} valid data bytes in {} bytes of fields",
-                                   r.frame.dlc, valid, n));
-      std::copy(f + 40, f + 40 + r.frame.length(), r.frame.data.begin());
+      if (r.frame.length() > valid)
+        fail_inner(at, fmt::format("CAN_FD_MESSAGE_64 with DLC {} has only {} valid data bytes", r.frame.dlc, valid));
+      // The object's size bounds its data area: bytes past it are zero, as Vector's reader
+      // gives them; bytes past the frame's length (a larger area) are not part of it.
+      const std::size_t present = std::min<std::size_t>(r.frame.length(), n - 40);
+      std::copy(f + 40, f + 40 + present, r.frame.data.begin());
       return true;
     }
     case can_error:

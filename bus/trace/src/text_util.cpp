@@ -80,4 +80,20 @@ std::string format_micros(std::int64_t nanoseconds, int width) {
   return std::string(static_cast<std::size_t>(width) - text.size(), ' ') + text;
 }
 
+std::string excerpt(std::string_view line) {
+  constexpr std::size_t max_chars = 60;
+  while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+  std::string out;
+  std::size_t shown = 0;
+  for (; shown < line.size() && out.size() < max_chars; ++shown) {
+    const auto c = static_cast<unsigned char>(line[shown]);
+    if (c >= 0x20 && c < 0x7F)
+      out += static_cast<char>(c);
+    else
+      out += fmt::format("\\x{:02X}", c);
+  }
+  if (shown < line.size()) out += "...";
+  return out;
+}
+
 }  // namespace vecusim::trace::detail

@@ -27,4 +27,8 @@ std::optional<std::int64_t> parse_seconds(std::string_view text) noexcept;
 /// the left.
 std::string format_micros(std::int64_t nanoseconds, int width = 0);
 
+/// A line as an error message quotes it: leading blanks dropped, at most 60 characters,
+/// bytes outside printable ASCII as \xNN (a binary file read as text stays readable).
+std::string excerpt(std::string_view line);
+
 }  // namespace vecusim::trace::detail

@@ -15,18 +15,39 @@
 // r (remote), DLC, data bytes, then CANoe's "Length = <ns> BitCount = <bits> ID = <decimal>".
 // CAN FD frames: "CANFD", channel, direction, id, an optional symbolic name, BRS, ESI, DLC,
 // data length, data, frame duration (ns), bit count, flags (hex: 0x1000 FDF, 0x2000 BRS,
-// 0x4000 ESI, 0x10 remote), CRC and bit timings. A CANFD line without FDF is a classical
-// frame, as CANoe writes them in CAN FD logging mode.
+// 0x4000 ESI, 0x10 remote), CRC and bit timings.
+//
+// What the reader makes of the cases the format leaves open:
+// - The DLC is one hex digit (0..F) in both line kinds, also under "base dec"; the data
+//   length of a CANFD line is decimal. A CANFD line's DLC must be the CAN FD code of its
+//   data length (DLC F with 64 bytes).
+// - BRS and ESI come from their columns; the flags field's BRS and ESI bits are not read,
+//   so a flags field that disagrees with the columns changes nothing.
+// - A CANFD line is a CAN FD frame when its flags have FDF, when it has no flags field, or
+//   when it holds what only CAN FD has (more than 8 data bytes, BRS or ESI set) whatever
+//   the flags say. Otherwise it is a classical frame logged in CAN FD mode, as CANoe writes
+//   them; with the remote flag (0x10) a classical remote frame (DLC from the DLC column,
+//   data length 0). CAN FD has no remote frames: FDF or CAN FD content with the remote
+//   flag is an error. A classical frame from a CANFD line is written back as a classical
+//   line; the frame is the same on the wire.
+// - A classical line whose "DLC" is above F is read as a CAN FD data length in hex, as some
+//   writers put it ("d 40" and 64 bytes is a CAN FD frame of 64 bytes, no BRS, no ESI); a
+//   classical line with DLC 9..F and the CAN FD number of bytes for it (DLC F, 64 bytes) is
+//   a CAN FD frame too. Any other count of data bytes than the DLC says is an error.
 //
 // Timestamps are seconds from the start of measurement ("timestamps absolute"); the reader
 // also takes "timestamps relative" (each one since the previous event) and "base dec".
-// Lines that are not CAN frames (statistics, status, comments, other buses) are skipped; a
-// line that is a CAN frame but malformed is an error.
+// Every line of the trigger block must start with its time (times that are not plain
+// decimal seconds, such as "nan" or "1e300", are errors, as is a file that is not text);
+// lines that are not CAN frames (statistics, status, other buses) are skipped; a line that
+// is a CAN frame but malformed is an error.
 #pragma once
 
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "vecusim/trace/reader.hpp"
 #include "vecusim/trace/writer.hpp"
@@ -61,6 +82,10 @@ class AscReader final : public TraceReader {
   bool fd_frame(std::string_view line, TraceRecord& record);
   std::uint32_t number(std::string_view text, std::string_view what, bool hex) const;
   std::uint16_t channel(std::string_view text) const;
+  std::uint8_t dlc_code(std::string_view text) const;
+  [[noreturn]] void not_a_data_byte(std::string_view word) const;
+  /// How many of words[from...] are data bytes in the file's base.
+  std::size_t data_bytes(const std::vector<std::string_view>& words, std::size_t from) const;
 
   std::istream* in_;
   std::string source_;

@@ -17,7 +17,11 @@
 // zlib containers of about 128 KiB; channels 1-based. It needs a seekable stream: the header
 // (sizes, count, last object time) is completed on close().
 // The reader also takes CAN_MESSAGE (1), CAN_FD_MESSAGE (100) and CAN_ERROR (2), header
-// version 2 and uncompressed containers; other object types are skipped.
+// version 2 and uncompressed containers; other object types are skipped. A CAN id above
+// 0x7FF without the extended flag (bit 31), or above 0x1FFFFFFF with it, is an error at the
+// object's offset, never masked. In CAN_FD_MESSAGE_64 the object's size bounds the data
+// area: a larger area than the valid bytes is skipped, and valid bytes past a smaller one
+// read as zero (as Vector's reader and python-can give them).
 #pragma once
 
 #include <cstdint>

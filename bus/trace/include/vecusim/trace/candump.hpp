@@ -11,6 +11,10 @@
 // write it, so a line without it is a received frame. Error frames are written as python-can
 // writes them (no data, no direction). Channel: "can<N>" is channel N; an interface name
 // without a number gets one in order of appearance, from 0.
+//
+// The "_<DLC>" suffix is can-utils' form for a classical frame with DLC 9..F (8 data bytes);
+// it is written only for those frames. python-can 4.1 (Debian 12) cannot read it: give such
+// a trace to python-can as ASC or BLF, which hold the DLC in a field of its own.
 #pragma once
 
 #include <iosfwd>
