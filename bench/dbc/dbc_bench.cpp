@@ -5,6 +5,8 @@
 //   decode: every message of a database over seeded random payloads, counted in decoded
 //           signals per second (target: at least 20 million)
 //   encode: the same, physical values into payloads
+//   large:  a VAL_ of 80 000 entries on one line, and a message of 4 000 copies of one
+//           signal (7 998 000 overlapping pairs; 11 warnings kept): both once took seconds
 //
 // Run: build/bin/dbc_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <cstdint>
@@ -102,6 +104,42 @@ void BM_ParseSynthetic1MB(benchmark::State& state) {
   state.counters["warnings"] = static_cast<double>(warnings);  // 0: the generated file is clean
 }
 BENCHMARK(BM_ParseSynthetic1MB)->Unit(benchmark::kMillisecond);
+
+// One VAL_ statement with `entries` values on one line.
+std::string long_value_list_dbc(std::int64_t entries) {
+  std::string out = "BO_ 1 M: 8 N\n SG_ S : 0|32@1+ (1,0) [0|0] \"\" N\nVAL_ 1 S";
+  for (std::int64_t v = 0; v < entries; ++v) out += fmt::format(" {} \"v{}\"", v, v);
+  return out + " ;\n";
+}
+
+void BM_ParseLongValueList(benchmark::State& state) {
+  static const std::string text = long_value_list_dbc(80'000);
+  for (auto _ : state) benchmark::DoNotOptimize(dbc::parse_dbc(text, "values.dbc"));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+  state.counters["file_kB"] = static_cast<double>(text.size()) / 1000.0;
+}
+BENCHMARK(BM_ParseLongValueList)->Unit(benchmark::kMillisecond);
+
+// One message of `signals` signals, all at bits 0..7.
+std::string overlapping_signals_dbc(std::size_t signals) {
+  std::string out = "BO_ 1 M: 8 N\n";
+  for (std::size_t i = 0; i < signals; ++i) out += fmt::format(" SG_ S{} : 0|8@1+ (1,0) [0|0] \"\" N\n", i);
+  return out;
+}
+
+void BM_ParseOverlappingSignals(benchmark::State& state) {
+  static const std::string text = overlapping_signals_dbc(4'000);
+  std::size_t warnings = 0;
+  for (auto _ : state) {
+    const auto db = dbc::parse_dbc(text, "overlaps.dbc");
+    warnings = db.warnings().size();
+    benchmark::DoNotOptimize(warnings);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+  state.counters["file_kB"] = static_cast<double>(text.size()) / 1000.0;
+  state.counters["warnings"] = static_cast<double>(warnings);  // capped: 10 pairs and a count
+}
+BENCHMARK(BM_ParseOverlappingSignals)->Unit(benchmark::kMillisecond);
 
 struct Workload {
   dbc::Database db;

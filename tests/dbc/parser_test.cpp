@@ -393,6 +393,14 @@ TEST(DbcParserErrors, SemanticErrorsNameTheSignal) {
             error_of("BO_ 1 M: 8 N\n SG_ S m1 : 0|8@1+ (1,0) [0|0] \"\" N\n"));
   EXPECT_EQ("t.dbc:2:2: error: signal 'S' of message 'M' is an IEEE float (SIG_VALTYPE_ 1) but 16 bits long, not 32",
             error_of("BO_ 1 M: 8 N\n SG_ S : 0|16@1+ (1,0) [0|0] \"\" N\nSIG_VALTYPE_ 1 S : 1;\n"));
+  EXPECT_EQ("t.dbc:2:2: error: signal 'S' of message 'M' is selected by multiplexer 'Nope', which the message does "
+            "not have",
+            error_of("BO_ 1 M: 8 N\n SG_ S : 0|8@1+ (1,0) [0|0] \"\" N\nSG_MUL_VAL_ 1 S Nope 1-1;\n"));
+  EXPECT_EQ("t.dbc:3:2: error: signal 'S' of message 'M' is selected by 'A', which is not a multiplexer (M or m<N>M)",
+            error_of("BO_ 1 M: 8 N\n SG_ A : 0|8@1+ (1,0) [0|0] \"\" N\n SG_ S : 8|8@1+ (1,0) [0|0] \"\" N\n"
+                     "SG_MUL_VAL_ 1 S A 1-1;\n"));
+  EXPECT_EQ("t.dbc:2:2: error: signal 'S' of message 'M' selects itself",
+            error_of("BO_ 1 M: 8 N\n SG_ S M : 0|8@1+ (1,0) [0|0] \"\" N\nSG_MUL_VAL_ 1 S S 1-1;\n"));
 }
 
 TEST(DbcLoad, MissingFileSaysSo) {

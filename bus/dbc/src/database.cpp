@@ -35,6 +35,92 @@ std::optional<std::uint16_t> first_common_bit(const BitSet& a, const BitSet& b) 
   return std::nullopt;
 }
 
+// A signal holds 1 to 64 bits, so its set is never empty.
+std::uint16_t lowest_bit(const BitSet& set) {
+  std::size_t i = 0;
+  while (set[i] == 0) ++i;
+  return static_cast<std::uint16_t>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(set[i])));
+}
+
+std::uint16_t highest_bit(const BitSet& set) {
+  std::size_t i = set.size() - 1;
+  while (set[i] == 0) --i;
+  return static_cast<std::uint16_t>(i * 64 + 63 - static_cast<std::size_t>(__builtin_clzll(set[i])));
+}
+
+bool same_ranges(const std::vector<MultiplexRange>& a, const std::vector<MultiplexRange>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const MultiplexRange& x, const MultiplexRange& y) { return x.low == y.low && x.high == y.high; });
+}
+
+bool ranges_before(const std::vector<MultiplexRange>& a, const std::vector<MultiplexRange>& b) {
+  return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                      [](const MultiplexRange& x, const MultiplexRange& y) {
+                                        return x.low != y.low ? x.low < y.low : x.high < y.high;
+                                      });
+}
+
+// Signals with the same bits that the same multiplexer selects with the same values: each
+// overlaps every other signal exactly as the others do, so the overlap check runs once
+// per group. A message of thousands of copies of one signal is one group.
+struct OverlapGroup {
+  BitSet bits{};
+  std::uint16_t lowest_bit = 0;   // bounds of `bits`: groups whose bounds do not meet
+  std::uint16_t highest_bit = 0;  // cannot overlap, which spares comparing them
+  std::vector<std::uint32_t> members;  // signal indices, ascending
+};
+
+// A pair of signal indices, first < second; pairs order by the first, then the second,
+// the order in which the overlap warnings are listed.
+using SignalPair = std::pair<std::uint32_t, std::uint32_t>;
+
+SignalPair pair_of(std::uint32_t a, std::uint32_t b) { return a < b ? SignalPair{a, b} : SignalPair{b, a}; }
+
+// The `capacity` smallest of the pairs offered, without keeping the others: a message can
+// have millions of overlapping pairs, of which only the first few are listed.
+class FirstPairs {
+ public:
+  explicit FirstPairs(std::size_t capacity) : capacity_(capacity) {}
+
+  // Offers the pairs of a member of `p` with a member of `q` (both ascending). The smallest
+  // are among the first `capacity` members of each: a pair with a later member of p is
+  // beaten by the pairs of the `capacity` members before it with the same member of q.
+  void offer_across(const std::vector<std::uint32_t>& p, const std::vector<std::uint32_t>& q) {
+    for (std::size_t i = 0; i < std::min(p.size(), capacity_); ++i) {
+      // Pairs grow with either member, so the first one refused ends this row, and a row
+      // refused at its start ends the search.
+      std::size_t j = 0;
+      while (j < std::min(q.size(), capacity_) && offer(pair_of(p[i], q[j]))) ++j;
+      if (j == 0) return;
+    }
+  }
+
+  // Offers the pairs of two members of `g` (ascending); the smallest are among its first
+  // capacity + 1 members.
+  void offer_within(const std::vector<std::uint32_t>& g) {
+    const std::size_t n = std::min(g.size(), capacity_ + 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::size_t j = i + 1;
+      while (j < n && offer(SignalPair{g[i], g[j]})) ++j;
+      if (j == i + 1) return;
+    }
+  }
+
+  const std::vector<SignalPair>& pairs() const noexcept { return kept_; }  // ascending
+
+ private:
+  // Keeps `pair` if it is among the smallest so far; false when it is not.
+  bool offer(const SignalPair& pair) {
+    if (kept_.size() == capacity_ && !(pair < kept_.back())) return false;
+    kept_.insert(std::upper_bound(kept_.begin(), kept_.end(), pair), pair);
+    if (kept_.size() > capacity_) kept_.pop_back();
+    return true;
+  }
+
+  std::size_t capacity_;
+  std::vector<SignalPair> kept_;
+};
+
 bool disjoint(const std::vector<MultiplexRange>& a, const std::vector<MultiplexRange>& b) {
   for (const MultiplexRange& x : a)
     for (const MultiplexRange& y : b)
@@ -57,10 +143,30 @@ class Resolver {
     throw Error(errc::bad_input_file,
                 fmt::format("{}:{}:{}: error: {}", c_.source_name, where.line, where.column, message));
   }
+  // Warnings past max_kept_warnings are counted, not kept (see finish()).
   void warn(SourceLocation where, std::string_view message) {
+    if (c_.warnings.size() >= max_kept_warnings) {
+      ++left_out_;
+      return;
+    }
     c_.warnings.push_back(where.line == 0 ? fmt::format("{}: warning: {}", c_.source_name, message)
                                           : fmt::format("{}:{}:{}: warning: {}", c_.source_name, where.line,
                                                         where.column, message));
+  }
+
+  // Keeps the first max_kept_warnings of the parser's warnings; the rest are counted.
+  void trim_warnings() {
+    if (c_.warnings.size() <= max_kept_warnings) return;
+    left_out_ += c_.warnings.size() - max_kept_warnings;
+    c_.warnings.resize(max_kept_warnings);
+  }
+
+  // One last line saying how many warnings were not kept.
+  void finish() {
+    if (left_out_ == 0) return;
+    c_.warnings.push_back(fmt::format("{}: warning: ... and {} more {} left out (only the first {} are kept)",
+                                      c_.source_name, left_out_, left_out_ == 1 ? "warning" : "warnings",
+                                      max_kept_warnings));
   }
 
   void message(Message& m) {
@@ -74,8 +180,8 @@ class Resolver {
                                      m.signals[it->second].location.line));
       signal(m, s);
     }
-    multiplexing(m);
-    overlaps(m);
+    const std::vector<int> parent = multiplexing(m, names);
+    overlaps(m, parent);
     attributes(m);
   }
 
@@ -132,25 +238,29 @@ class Resolver {
     s.plan.raw_max = hi;
   }
 
-  void multiplexing(Message& m) {
+  // Resolves the multiplexer tree; returns the index of the multiplexer that selects each
+  // signal, -1 for signals in every frame.
+  std::vector<int> multiplexing(Message& m, const std::map<std::string_view, std::size_t>& names) {
     std::vector<int> parent(m.signals.size(), -1);
     for (std::size_t i = 0; i < m.signals.size(); ++i) {
       const Signal& s = m.signals[i];
       if (!s.is_multiplexed()) continue;
-      const auto j = m.signal_index(s.multiplexer);
-      if (!j)
+      // By the names map of message(): a search per signal was quadratic in its signals.
+      const auto found = names.find(s.multiplexer);
+      if (found == names.end())
         fail(s.location, fmt::format("signal '{}' of message '{}' is selected by multiplexer '{}', which the message "
                                      "does not have",
                                      s.name, m.name, s.multiplexer));
-      if (!m.signals[*j].is_multiplexer)
+      const std::size_t j = found->second;
+      if (!m.signals[j].is_multiplexer)
         fail(s.location, fmt::format("signal '{}' of message '{}' is selected by '{}', which is not a multiplexer "
                                      "(M or m<N>M)",
                                      s.name, m.name, s.multiplexer));
-      if (*j == i) fail(s.location, fmt::format("signal '{}' of message '{}' selects itself", s.name, m.name));
+      if (j == i) fail(s.location, fmt::format("signal '{}' of message '{}' selects itself", s.name, m.name));
       if (s.multiplexer_values.empty())
         fail(s.location, fmt::format("signal '{}' of message '{}' has a multiplexer but no values that select it",
                                      s.name, m.name));
-      parent[i] = static_cast<int>(*j);
+      parent[i] = static_cast<int>(j);
     }
     // Depth in the multiplexer tree orders each multiplexer after the one selecting it.
     std::vector<std::pair<std::size_t, std::uint32_t>> by_depth;
@@ -177,29 +287,105 @@ class Resolver {
     for (std::size_t i = 0; i < m.signals.size(); ++i)
       if (parent[i] >= 0)
         m.signals[i].plan.multiplexer_slot = m.signals[static_cast<std::size_t>(parent[i])].plan.own_slot;
+    return parent;
   }
 
   // Signals present in the same frame must not share bits. Two signals are never in the
   // same frame when, somewhere up their multiplexer chains, the same multiplexer selects
-  // them with values that do not meet.
-  bool exclusive(const Message& m, std::size_t a, std::size_t b) const {
-    for (std::size_t x = a; m.signals[x].is_multiplexed(); x = *m.signal_index(m.signals[x].multiplexer))
-      for (std::size_t y = b; m.signals[y].is_multiplexed(); y = *m.signal_index(m.signals[y].multiplexer))
-        if (m.signals[x].multiplexer == m.signals[y].multiplexer &&
-            disjoint(m.signals[x].multiplexer_values, m.signals[y].multiplexer_values))
+  // them with values that do not meet. (`parent` is what multiplexing() returns.)
+  static bool exclusive(const Message& m, const std::vector<int>& parent, std::size_t a, std::size_t b) {
+    for (std::size_t x = a; parent[x] >= 0; x = static_cast<std::size_t>(parent[x]))
+      for (std::size_t y = b; parent[y] >= 0; y = static_cast<std::size_t>(parent[y]))
+        if (parent[x] == parent[y] && disjoint(m.signals[x].multiplexer_values, m.signals[y].multiplexer_values))
           return true;
     return false;
   }
 
-  void overlaps(const Message& m) {
+  // Warns of every pair of signals that share a bit in some frame, in the order of the
+  // first signal and then the second; past max_overlap_warnings_per_message pairs, one line
+  // says how many more there are. Alike signals are checked as one group (OverlapGroup),
+  // and only groups whose bit bounds meet are compared, so neither the work nor the memory
+  // grows with the number of pairs.
+  void overlaps(const Message& m, const std::vector<int>& parent) {
+    const std::vector<OverlapGroup> groups = overlap_groups(m, parent);
+    FirstPairs first(max_overlap_warnings_per_message);
+    const std::uint64_t pairs = overlapping_pairs(m, parent, groups, first);
+    for (const auto& [a, b] : first.pairs())
+      warn(m.signals[b].location,
+           fmt::format("signals '{}' and '{}' of message '{}' overlap (bit {})", m.signals[a].name, m.signals[b].name,
+                       m.name, *first_common_bit(bits_of(m.signals[a].plan.field), bits_of(m.signals[b].plan.field))));
+    if (const std::uint64_t more = pairs - first.pairs().size(); more > 0)
+      warn(m.location,
+           fmt::format("... and {} more overlapping {} in message '{}'", more, more == 1 ? "pair" : "pairs", m.name));
+  }
+
+  static std::vector<OverlapGroup> overlap_groups(const Message& m, const std::vector<int>& parent) {
     std::vector<BitSet> sets;
     sets.reserve(m.signals.size());
     for (const Signal& s : m.signals) sets.push_back(bits_of(s.plan.field));
-    for (std::size_t a = 0; a < m.signals.size(); ++a)
-      for (std::size_t b = a + 1; b < m.signals.size(); ++b)
-        if (const auto bit = first_common_bit(sets[a], sets[b]); bit && !exclusive(m, a, b))
-          warn(m.signals[b].location, fmt::format("signals '{}' and '{}' of message '{}' overlap (bit {})",
-                                                  m.signals[a].name, m.signals[b].name, m.name, *bit));
+    const auto alike = [&](std::uint32_t a, std::uint32_t b) {
+      return sets[a] == sets[b] && parent[a] == parent[b] &&
+             same_ranges(m.signals[a].multiplexer_values, m.signals[b].multiplexer_values);
+    };
+    const auto before = [&](std::uint32_t a, std::uint32_t b) {
+      if (sets[a] != sets[b]) return sets[a] < sets[b];
+      if (parent[a] != parent[b]) return parent[a] < parent[b];
+      const auto& va = m.signals[a].multiplexer_values;
+      const auto& vb = m.signals[b].multiplexer_values;
+      if (!same_ranges(va, vb)) return ranges_before(va, vb);
+      return a < b;  // members of a group stay in file order
+    };
+    std::vector<std::uint32_t> order(m.signals.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::sort(order.begin(), order.end(), before);
+
+    std::vector<OverlapGroup> groups;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const std::uint32_t i = order[k];
+      if (k == 0 || !alike(order[k - 1], i)) {
+        OverlapGroup g;
+        g.bits = sets[i];
+        g.lowest_bit = lowest_bit(g.bits);
+        g.highest_bit = highest_bit(g.bits);
+        groups.push_back(std::move(g));
+      }
+      groups.back().members.push_back(i);
+    }
+    return groups;
+  }
+
+  // Counts the overlapping pairs and offers them to `first`. Sweeps the groups by their
+  // lowest bit, comparing each only with the groups whose bounds reach it: without
+  // overlaps (the normal case) that is a few neighbours each.
+  static std::uint64_t overlapping_pairs(const Message& m, const std::vector<int>& parent,
+                                         const std::vector<OverlapGroup>& groups, FirstPairs& first) {
+    std::uint64_t pairs = 0;
+    for (const OverlapGroup& g : groups) {
+      // Alike signals share their frames unless their selection is empty (an SG_MUL_VAL_
+      // range low > high selects nothing, and exclusive() says so).
+      if (g.members.size() < 2 || exclusive(m, parent, g.members[0], g.members[1])) continue;
+      pairs += std::uint64_t{g.members.size()} * (g.members.size() - 1) / 2;
+      first.offer_within(g.members);
+    }
+    std::vector<std::uint32_t> by_lowest_bit(groups.size());
+    for (std::size_t i = 0; i < groups.size(); ++i) by_lowest_bit[i] = static_cast<std::uint32_t>(i);
+    std::stable_sort(by_lowest_bit.begin(), by_lowest_bit.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return groups[a].lowest_bit < groups[b].lowest_bit;
+    });
+    std::vector<std::uint32_t> reaching;  // groups seen so far whose highest bit is not yet behind
+    for (const std::uint32_t q : by_lowest_bit) {
+      const OverlapGroup& next = groups[q];
+      std::erase_if(reaching, [&](std::uint32_t p) { return groups[p].highest_bit < next.lowest_bit; });
+      for (const std::uint32_t p : reaching) {
+        const OverlapGroup& seen = groups[p];
+        if (!first_common_bit(seen.bits, next.bits) || exclusive(m, parent, seen.members[0], next.members[0]))
+          continue;
+        pairs += std::uint64_t{seen.members.size()} * next.members.size();
+        first.offer_across(seen.members, next.members);
+      }
+      reaching.push_back(q);
+    }
+    return pairs;
   }
 
   void attributes(Message& m) {
@@ -222,6 +408,7 @@ class Resolver {
 
   DatabaseContent& c_;
   const Database& db_;
+  std::size_t left_out_ = 0;  // warnings not kept
 };
 
 }  // namespace
@@ -230,6 +417,7 @@ void Database::resolve() {
   by_id_.clear();
   by_name_.clear();
   Resolver r(c_, *this);
+  r.trim_warnings();
   for (std::size_t i = 0; i < c_.messages.size(); ++i) {
     const Message& m = c_.messages[i];
     if (!m.id.valid())
@@ -244,6 +432,7 @@ void Database::resolve() {
       r.warn(m.location, fmt::format("a second message is named '{}'; look-ups by name find the first", m.name));
   }
   for (Message& m : c_.messages) r.message(m);
+  r.finish();
 }
 
 const Message* Database::find(bus::CanId id) const noexcept {

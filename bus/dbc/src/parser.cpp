@@ -97,6 +97,8 @@ struct PendingGroup {
   SignalGroup group;
 };
 
+using SignalNames = std::unordered_map<std::string_view, std::size_t>;  // name -> index in the message
+
 class Parser {
  public:
   Parser(std::string_view text, std::string source_name)
@@ -198,11 +200,14 @@ class Parser {
   }
 
   std::vector<ValueDescription> value_list(std::string_view statement) {
+    // What an error would say is expected, formatted once: a list may have many thousand entries.
+    const std::string value_expected = fmt::format("a value or ';' in {}", statement);
+    const std::string label_expected = fmt::format("a quoted label after the value in {}", statement);
     std::vector<ValueDescription> values;
     while (!s_.accept(';')) {
       ValueDescription d;
-      d.raw = s_.integer(fmt::format("a value or ';' in {}", statement));
-      d.label = s_.quoted(fmt::format("a quoted label after the value in {}", statement));
+      d.raw = s_.integer(value_expected);
+      d.label = s_.quoted(label_expected);
       values.push_back(std::move(d));
     }
     return values;
@@ -593,11 +598,25 @@ class Parser {
   std::pair<Signal*, std::size_t> signal_of(const Reference& r, std::string_view what) {
     Message* m = message_of(r, what);
     if (!m) return {nullptr, 0};
-    for (std::size_t i = 0; i < m->signals.size(); ++i)
-      if (m->signals[i].name == r.object) return {&m->signals[i], i};
+    const SignalNames& names = signal_names(*m);
+    if (const auto it = names.find(r.object); it != names.end()) return {&m->signals[it->second], it->second};
     warn(r.where, fmt::format("{} refers to signal '{}' which message '{}' does not have; ignored", what, r.object,
                               m->name));
     return {nullptr, 0};
+  }
+
+  // A message's signals by name, made on first use (all references are applied after the
+  // whole file is read, so the signals no longer change): a search per reference was
+  // quadratic in a message with thousands of signals. The first signal of a name wins, as
+  // in a search in file order (Database refuses a second one anyway).
+  const SignalNames& signal_names(const Message& m) {
+    if (signal_names_.size() < c_.messages.size()) signal_names_.resize(c_.messages.size());
+    std::optional<SignalNames>& names = signal_names_[static_cast<std::size_t>(&m - c_.messages.data())];
+    if (!names) {
+      names.emplace();
+      for (std::size_t i = 0; i < m.signals.size(); ++i) names->emplace(m.signals[i].name, i);
+    }
+    return *names;
   }
 
   std::vector<AttributeDefinition*> definitions_named(std::string_view name) {
@@ -771,6 +790,7 @@ class Parser {
   std::unordered_map<std::uint32_t, std::uint32_t> written_ids_;  // id as written (and normalised) -> message
   std::unordered_set<std::uint32_t> ignored_ids_;                   // VECTOR__INDEPENDENT_SIG_MSG
   std::vector<std::vector<std::optional<std::uint64_t>>> simple_mux_;  // per message, per signal: N of m<N>
+  std::vector<std::optional<SignalNames>> signal_names_;              // per message, see signal_names()
   std::vector<PendingComment> comments_;
   std::vector<PendingAttribute> attributes_;
   std::vector<PendingDefault> defaults_;

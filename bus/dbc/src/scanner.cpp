@@ -57,11 +57,17 @@ bool Scanner::next_at_column_one() noexcept { return skip_blanks() && pos_ == li
 
 bool Scanner::next_on_same_line() noexcept { return skip_blanks() && line_ == last_token_line_; }
 
-std::uint32_t Scanner::column_of(const char* p) const noexcept {
-  // Columns count characters, not UTF-8 bytes.
-  std::uint32_t col = 1;
-  for (const char* q = line_start_; q < p; ++q)
+std::uint32_t Scanner::column_of(const char* p) noexcept {
+  // Columns count characters, not UTF-8 bytes. Tokens are read forwards, so counting on
+  // from the last column asked for on this line keeps the work linear in the line length.
+  const bool mark_usable = column_mark_line_ == line_ && column_mark_ >= line_start_ && column_mark_ <= p;
+  const char* from = mark_usable ? column_mark_ : line_start_;
+  std::uint32_t col = mark_usable ? column_at_mark_ : 1;
+  for (const char* q = from; q < p; ++q)
     if ((static_cast<unsigned char>(*q) & 0xC0) != 0x80) ++col;
+  column_mark_ = p;
+  column_mark_line_ = line_;
+  column_at_mark_ = col;
   return col;
 }
 

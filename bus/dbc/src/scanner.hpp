@@ -76,7 +76,7 @@ class Scanner {
   bool at_line_comment() const noexcept;
   void skip_line_comment() noexcept;
   std::string describe_next();
-  std::uint32_t column_of(const char* p) const noexcept;
+  std::uint32_t column_of(const char* p) noexcept;
 
   const char* begin_;
   const char* pos_;
@@ -85,6 +85,12 @@ class Scanner {
   const char* last_token_end_;
   std::uint32_t line_ = 1;
   std::uint32_t last_token_line_ = 1;
+  // The last column computed, so that the next one on the same line counts on from it: a
+  // VAL_ or VAL_TABLE_ with thousands of entries is one long line, and counting every
+  // token's column from the line start made reading it quadratic.
+  const char* column_mark_ = nullptr;
+  std::uint32_t column_mark_line_ = 0;
+  std::uint32_t column_at_mark_ = 1;
   const std::string& source_;
 };
 

@@ -11,6 +11,7 @@
 // cheap to move and safe to share between readers.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -31,6 +32,17 @@ struct Node {
   std::string comment;
   Attributes attributes;
 };
+
+/// Overlapping signals are warned of pair by pair, "signals 'A' and 'B' of message 'M'
+/// overlap (bit N)", for at most this many pairs per message; a message with more gets one
+/// more line instead of the rest, "... and K more overlapping pairs in message 'M'" (4 000
+/// copies of one signal are 7 998 000 pairs: a line each would be a gigabyte).
+inline constexpr std::size_t max_overlap_warnings_per_message = 10;
+
+/// At most this many warnings are kept (the first ones: the parser's, then those of the
+/// messages in file order); when there are more, one last line says how many were left
+/// out, "file: warning: ... and K more warnings left out (only the first 1000 are kept)".
+inline constexpr std::size_t max_kept_warnings = 1000;
 
 /// A VAL_TABLE_: labels that signals may share, by name.
 struct ValueTable {
@@ -54,7 +66,10 @@ struct DatabaseContent {
   std::vector<AttributeDefinition> attribute_definitions;
   Attributes attributes;  ///< network attributes
   std::vector<std::string> environment_variables;  ///< EV_ names (their details are not kept)
-  /// Things the file gets away with that a stricter tool refuses, "file:line: warning: ...".
+  /// Things the file gets away with that a stricter tool refuses, "file:line:col: warning: ...".
+  /// Building a Database keeps at most max_kept_warnings of them, and at most
+  /// max_overlap_warnings_per_message overlapping pairs per message, each cap followed by
+  /// one line that counts what it left out.
   std::vector<std::string> warnings;
 };
 
@@ -66,7 +81,8 @@ class Database {
   /// "file:line:col: error: ..." for: a signal whose bits do not fit a 64-byte payload or
   /// its IEEE type, duplicate message ids, duplicate signal names in a message, a
   /// multiplexed signal without a multiplexer, multiplexers that select each other.
-  /// Signals that overlap or run past the message length are warnings.
+  /// Signals that overlap or run past the message length are warnings (capped: see
+  /// max_overlap_warnings_per_message and max_kept_warnings).
   explicit Database(DatabaseContent content);
 
   const std::string& source_name() const noexcept { return c_.source_name; }
@@ -79,6 +95,7 @@ class Database {
   std::span<const AttributeDefinition> attribute_definitions() const noexcept { return c_.attribute_definitions; }
   const Attributes& attributes() const noexcept { return c_.attributes; }
   std::span<const std::string> environment_variables() const noexcept { return c_.environment_variables; }
+  /// At most max_kept_warnings lines, and one more when some were left out.
   std::span<const std::string> warnings() const noexcept { return c_.warnings; }
 
   const Message* find(bus::CanId id) const noexcept;
