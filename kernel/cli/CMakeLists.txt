@@ -3,6 +3,7 @@ add_library(vecusim_app
   builtin.cpp
   run_commands.cpp
   run_scenario.cpp
+  interrupt.cpp
   can_commands.cpp
   dbc_commands.cpp
   trace_commands.cpp

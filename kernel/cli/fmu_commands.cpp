@@ -74,9 +74,14 @@ void info_command(const std::string& file, std::uint64_t unpack_limit_mib) {
   if (md.default_experiment.step_size) fmt::print("  step size {} s\n", *md.default_experiment.step_size);
   fmt::print("variables ({}):\n", md.variables.size());
   for (const auto& v : md.variables)
-    fmt::print("  {:<32} {:<10} {:<8} {:<10} {}{}\n", v.name, fmi::to_string(v.causality), fmi::to_string(v.type),
-               fmi::to_string(v.variability), v.start ? "start " + fmi::to_xml_text(*v.start) : std::string(),
+    fmt::print("  {:<32} {:<10} {:<11} {:<10} {}{}\n", v.name, fmi::to_string(v.causality),
+               v.enumeration.empty() ? fmi::to_string(v.type) : "Enumeration", fmi::to_string(v.variability),
+               v.start ? "start " + fmi::to_xml_text(*v.start) : std::string(),
                v.unit.empty() ? "" : " [" + v.unit + "]");
+  if (!md.enumerations.empty()) {
+    fmt::print("enumerations ({}):\n", md.enumerations.size());
+    for (const auto& e : md.enumerations) fmt::print("  {:<32} {}\n", e.name, e.item_list());
+  }
 }
 
 }  // namespace

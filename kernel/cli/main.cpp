@@ -1,5 +1,9 @@
 // vecusim: the command line.
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <system_error>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -8,10 +12,22 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "vecusim/config.hpp"
 #include "vecusim/error.hpp"
 
+namespace {
+
+// A message on stderr; if even stderr cannot be written, the exit status is all that is left.
+void print_error(const std::string& message) noexcept {
+  std::fputs(message.c_str(), stderr);
+  std::fputc('\n', stderr);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  vecusim::cli::ignore_broken_pipes();
   CLI::App app{"vecusim: deterministic software-in-the-loop simulation of vECUs on virtual CAN buses", "vecusim"};
   app.set_version_flag("--version", "vecusim " VECUSIM_VERSION);
   app.require_subcommand(1);
@@ -29,8 +45,8 @@ int main(int argc, char** argv) {
   for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
     const auto near = vecusim::closest_match(argv[1], names);
-    fmt::print(stderr, "error: unknown command '{}'{} (vecusim --help lists the commands)\n", argv[1],
-               near ? fmt::format("; did you mean '{}'?", *near) : "");
+    print_error(fmt::format("error: unknown command '{}'{} (vecusim --help lists the commands)", argv[1],
+                            near ? fmt::format("; did you mean '{}'?", *near) : ""));
     return 2;
   }
   try {
@@ -40,13 +56,23 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const vecusim::cli::CommandFailed& e) {
-    if (*e.what() != '\0') fmt::print(stderr, "{}\n", e.what());
+    if (*e.what() != '\0') print_error(e.what());
     return e.code;
   } catch (const vecusim::Error& e) {
-    fmt::print(stderr, "{}\n", e.what());
+    print_error(e.what());
     return vecusim::is_input_error(e.code()) ? 2 : 1;
+  } catch (const std::system_error& e) {
+    // Output into a pipe that was closed (`vecusim trace show X | head`): stop quietly, with
+    // the status a shell shows for a program that SIGPIPE ended.
+    if (e.code().value() == EPIPE) return 128 + SIGPIPE;
+    print_error(fmt::format("error: {}", e.what()));
+    return 1;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    print_error(fmt::format("error: {}", e.what()));
+    return 1;
+  }
+  if (std::fflush(stdout) != 0 && errno != EPIPE) {
+    print_error(fmt::format("error: cannot write to standard output: {}", std::strerror(errno)));
     return 1;
   }
   return 0;

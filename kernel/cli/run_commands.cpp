@@ -1,9 +1,12 @@
 // vecusim run / vecusim check.
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <system_error>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -31,6 +34,19 @@ struct CheckArgs {
   bool models = false;
 };
 
+// The summary table on stdout. Nobody reading (a closed pipe) is fine; stdout that cannot
+// be written for another reason (a full disk) is an error, though the results are complete.
+void print_summary(const RunOutcome& outcome) {
+  try {
+    fmt::print("{}", outcome.summary_text);
+    if (std::fflush(stdout) != 0) throw std::system_error(errno, std::generic_category());
+  } catch (const std::system_error& e) {
+    if (e.code().value() == EPIPE) return;
+    throw CommandFailed(1, fmt::format("error: cannot write the summary to standard output: {} (the results are in {})",
+                                       std::strerror(e.code().value()), outcome.out.string()));
+  }
+}
+
 void check_command(const CheckArgs& args) {
   ScenarioBuilder builder;
   register_builtin(builder);
@@ -54,7 +70,10 @@ void check_command(const CheckArgs& args) {
     fmt::print("\n");
   }
   fmt::print("components ({}):\n", system->components().size());
-  for (const auto& c : system->components()) fmt::print("  {:<24} {}\n", c->name(), c->kind());
+  for (const auto& c : system->components()) {
+    fmt::print("  {:<24} {}\n", c->name(), c->kind());
+    for (const std::string& line : c->details()) fmt::print("    {}\n", line);
+  }
   const auto steps = system->step_sequence();
   if (!steps.empty()) {
     fmt::print("step order:");
@@ -67,6 +86,10 @@ void check_command(const CheckArgs& args) {
     const PortInfo& p = signals.info(SignalId{static_cast<std::uint32_t>(i)});
     fmt::print("  {:<44} {:<6} {:<8} {}\n", p.name, p.direction == PortDirection::input ? "in" : "out",
                to_string(p.type), p.unit);
+  }
+  if (!signals.unconnectable().empty()) {
+    fmt::print("not connectable ({}):\n", signals.unconnectable().size());
+    for (const auto& [name, reason] : signals.unconnectable()) fmt::print("  {:<44} {}\n", name, reason);
   }
   fmt::print("connections ({}):\n", signals.connections().size());
   for (const auto& c : signals.connections())
@@ -93,7 +116,8 @@ void add_run_commands(CLI::App& app) {
       request.overrides.insert(request.overrides.begin(), "simulation.stop_time=" + run_args->stop_time);
     request.progress = run_args->quiet ? Progress::none : (isatty(STDOUT_FILENO) ? Progress::bar : Progress::lines);
     const RunOutcome outcome = run_scenario(request);
-    if (!run_args->quiet) fmt::print("{}", outcome.summary_text);
+    if (!run_args->quiet) print_summary(outcome);
+    if (outcome.interrupted_by != 0) throw CommandFailed(128 + outcome.interrupted_by, "");
     if (!outcome.ok) throw CommandFailed(1, "");
   });
 

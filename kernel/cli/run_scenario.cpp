@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "builtin.hpp"
+#include "interrupt.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/report/run_report.hpp"
 #include "vecusim/restbus/trace_recorder.hpp"
@@ -37,6 +38,23 @@ class ProgressPrinter {
 
   void update(TimePoint now, double wall) {
     if (mode_ == Progress::none) return;
+    try {
+      print(now, wall);
+    } catch (const std::system_error&) {
+      mode_ = Progress::none;  // stdout is closed or full: the run goes on without progress
+      drawn_ = false;
+    }
+  }
+  void done() {
+    if (!drawn_) return;
+    try {
+      fmt::print("\r{:<100}\r", "");
+    } catch (const std::system_error&) {
+    }
+  }
+
+ private:
+  void print(TimePoint now, double wall) {
     const double interval = mode_ == Progress::bar ? 0.1 : 1.0;
     if (wall - last_print_ < interval) return;
     last_print_ = wall;
@@ -55,11 +73,7 @@ class ProgressPrinter {
       std::fflush(stdout);
     }
   }
-  void done() {
-    if (drawn_) fmt::print("\r{:<100}\r", "");
-  }
 
- private:
   Progress mode_;
   TimePoint stop_;
   double last_print_ = 0;
@@ -85,15 +99,23 @@ RunOutcome run_scenario(const RunRequest& request) {
   // Runs in slices so that progress can be shown; slices end on macro-step boundaries.
   const Duration macro = settings.system.macro_step;
   const Duration total = settings.stop_time.time_since_epoch();
-  const Duration slice = std::max(macro, (total / 200) / macro * macro);
+  // At most a second of simulated time, so that Ctrl-C is answered soon in slow scenarios.
+  const Duration slice = std::max(macro, std::min(total / 200, Duration(std::chrono::seconds(1))) / macro * macro);
+  const InterruptWatch interrupts;
   try {
     system->initialize(&results);
     while (system->kernel().now() < settings.stop_time) {
+      if (interrupts.signal() != 0) break;
       const TimePoint next = std::min(settings.stop_time, system->kernel().now() + slice);
       if (system->run_until(next) == Kernel::RunResult::stopped) break;
       progress.update(system->kernel().now(), seconds_since(wall_start));
     }
-    outcome.ok = true;
+    outcome.ok = interrupts.signal() == 0;
+    if (!outcome.ok) {
+      outcome.interrupted_by = interrupts.signal();
+      outcome.message = fmt::format("interrupted by {} at t={}", signal_name(outcome.interrupted_by),
+                                    format(system->kernel().now()));
+    }
   } catch (const Error& e) {
     outcome.message = e.what();
   } catch (const std::exception& e) {
@@ -111,7 +133,7 @@ RunOutcome run_scenario(const RunRequest& request) {
   nlohmann::json summary;
   summary["scenario"] = settings.name;
   summary["scenario_file"] = request.scenario.string();
-  summary["status"] = outcome.ok ? "ok" : "failed";
+  summary["status"] = outcome.ok ? "ok" : outcome.interrupted_by != 0 ? "interrupted" : "failed";
   if (!outcome.ok) summary["message"] = outcome.message;
   summary["sim_time_s"] = to_seconds(reached);
   summary["stop_time_s"] = to_seconds(settings.stop_time);
@@ -153,7 +175,9 @@ RunOutcome run_scenario(const RunRequest& request) {
 
   std::string& text = outcome.summary_text;
   text += fmt::format("{:<16} {}\n", "scenario", settings.name);
-  text += fmt::format("{:<16} {}\n", "status", outcome.ok ? "ok" : "FAILED: " + outcome.message);
+  text += fmt::format("{:<16} {}\n", "status",
+                      outcome.ok ? "ok" : fmt::format("{}: {}", outcome.interrupted_by ? "INTERRUPTED" : "FAILED",
+                                                      outcome.message));
   text += fmt::format("{:<16} {}\n", "simulated", format(reached));
   text += fmt::format("{:<16} {:.3f} s\n", "wall time", wall);
   text += fmt::format("{:<16} {:.0f}x\n", "real-time factor", wall > 0 ? to_seconds(reached) / wall : 0.0);

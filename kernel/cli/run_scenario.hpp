@@ -23,11 +23,14 @@ struct RunOutcome {
   std::filesystem::path out;
   std::string trace_hash;
   std::string message;       ///< why it failed
+  int interrupted_by = 0;    ///< SIGINT or SIGTERM when that ended the run (status "interrupted")
   std::string summary_text;  ///< the table `vecusim run` prints at the end
 };
 
 /// Input errors (scenario, plug-ins) are thrown as vecusim::Error before anything is
 /// written; a failure while running is returned (ok = false) after summary.json says so.
+/// SIGINT or SIGTERM while it runs ends the run at the next slice of simulated time (at most
+/// a second of it) with the results so far; summary.json says "interrupted".
 RunOutcome run_scenario(const RunRequest& request);
 
 }  // namespace vecusim::cli

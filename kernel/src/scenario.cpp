@@ -410,14 +410,8 @@ std::unique_ptr<System> ScenarioBuilder::build(const Scenario& scenario) {
     if (system->find(n) == nullptr) sim.fail("order", fmt::format("names '{}', which is not a component", n));
   if (auto out = sim.optional_table("outputs"))
     for (const std::string& s : settings.system.record.signals)
-      if (!system->signals().find(s)) {
-        std::vector<std::string> names;
-        for (std::size_t i = 0; i < system->signals().size(); ++i)
-          names.push_back(system->signals().info(SignalId{static_cast<std::uint32_t>(i)}).name);
-        std::string hint;
-        if (auto near = closest_match(s, names)) hint = fmt::format("; did you mean '{}'?", *near);
-        out->fail("signals", fmt::format("lists '{}', which is not a signal{}", s, hint));
-      }
+      if (!system->signals().find(s))
+        out->fail("signals", fmt::format("cannot record: {}", system->signals().why_not_a_signal(s)));
   return system;
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "vecusim/config.hpp"
 #include "vecusim/error.hpp"
 
 namespace vecusim {
@@ -17,18 +18,36 @@ std::string_view to_string(SignalType type) noexcept {
 
 SignalId SignalStore::add(std::string name, SignalType type, PortDirection direction, std::uint64_t initial,
                           std::string unit) {
-  if (find(name)) throw Error(errc::bad_scenario, fmt::format("port '{}' is declared twice", name));
+  const auto index = static_cast<std::uint32_t>(ports_.size());
+  if (!index_.emplace(name, index).second) throw Error(errc::bad_scenario, fmt::format("port '{}' is declared twice", name));
   ports_.push_back(PortInfo{std::move(name), type, direction, std::move(unit), initial});
   values_.push_back(initial);
   source_.push_back(UINT32_MAX);
-  rebuild_fanout();
-  return SignalId{static_cast<std::uint32_t>(ports_.size() - 1)};
+  fanout_stale_ = true;
+  return SignalId{index};
 }
 
 std::optional<SignalId> SignalStore::find(std::string_view name) const {
-  for (std::size_t i = 0; i < ports_.size(); ++i)
-    if (ports_[i].name == name) return SignalId{static_cast<std::uint32_t>(i)};
-  return std::nullopt;
+  const auto it = index_.find(name);
+  if (it == index_.end() || it->second == UINT32_MAX) return std::nullopt;
+  return SignalId{it->second};
+}
+
+void SignalStore::add_unconnectable(std::string name, std::string reason) {
+  if (!index_.emplace(name, UINT32_MAX).second)
+    throw Error(errc::bad_scenario, fmt::format("port '{}' is declared twice", name));
+  unconnectable_.emplace_back(std::move(name), std::move(reason));
+}
+
+std::string SignalStore::why_not_a_signal(std::string_view name) const {
+  for (const auto& [n, reason] : unconnectable_)
+    if (n == name) return fmt::format("'{}' cannot be connected: {}", name, reason);
+  std::vector<std::string> names;
+  names.reserve(ports_.size());
+  for (const PortInfo& p : ports_) names.push_back(p.name);
+  std::string message = fmt::format("no signal '{}'", name);
+  if (auto near = closest_match(name, names)) message += fmt::format("; did you mean '{}'?", *near);
+  return message;
 }
 
 std::optional<std::string> SignalStore::connect(SignalId from, SignalId to) {
@@ -44,7 +63,7 @@ std::optional<std::string> SignalStore::connect(SignalId from, SignalId to) {
   connections_.push_back({from, to});
   // The input shows its source's current value from the start, not its own initial value.
   values_[to.index] = values_[from.index];
-  rebuild_fanout();
+  fanout_stale_ = true;
   return std::nullopt;
 }
 
@@ -61,6 +80,7 @@ void SignalStore::rebuild_fanout() {
   fanout_.assign(connections_.size(), 0);
   std::vector<std::uint32_t> fill(fanout_begin_.begin(), fanout_begin_.end() - 1);
   for (const Connection& c : connections_) fanout_[fill[c.from.index]++] = c.to.index;
+  fanout_stale_ = false;
 }
 
 }  // namespace vecusim

@@ -25,6 +25,10 @@ void ComponentContext::fail_at_finish(std::string message) {
   if (!system_->finish_failure_) system_->finish_failure_ = std::move(message);
 }
 
+void ComponentContext::add_unconnectable(std::string_view port, std::string reason) {
+  system_->signals_.add_unconnectable(fmt::format("{}.{}", name_, port), std::move(reason));
+}
+
 SignalId ComponentContext::add_port(std::string_view port, SignalType type, PortDirection direction,
                                     std::uint64_t initial, std::string unit) {
   if (system_->configured_)
@@ -33,8 +37,8 @@ SignalId ComponentContext::add_port(std::string_view port, SignalType type, Port
 }
 
 void ComponentContext::set_stepped() {
-  for (std::size_t i = 0; i < system_->contexts_.size(); ++i)
-    if (system_->contexts_[i].get() == this) system_->wants_step_[i] = true;
+  // Contexts sit at their component's position.
+  system_->wants_step_[system_->index_.find(name_)->second] = true;
 }
 
 Component* ComponentContext::find(std::string_view component) const noexcept { return system_->find(component); }
@@ -64,7 +68,7 @@ Component& System::add(std::unique_ptr<Component> component) {
   if (component->name().empty() || component->name().find('.') != std::string::npos)
     throw Error(errc::bad_scenario,
                 fmt::format("component name '{}' must be non-empty and must not contain '.'", component->name()));
-  if (find(component->name()))
+  if (!index_.emplace(component->name(), components_.size()).second)
     throw Error(errc::bad_scenario, fmt::format("component name '{}' is used twice", component->name()));
   const OwnerId owner = kernel_.add_owner(component->name());
   contexts_.push_back(std::make_unique<ComponentContext>(*this, owner, component->name()));
@@ -74,9 +78,8 @@ Component& System::add(std::unique_ptr<Component> component) {
 }
 
 Component* System::find(std::string_view name) const noexcept {
-  for (const auto& c : components_)
-    if (c->name() == name) return c.get();
-  return nullptr;
+  const auto it = index_.find(name);
+  return it == index_.end() ? nullptr : components_[it->second].get();
 }
 
 namespace {
@@ -104,29 +107,23 @@ void System::configure() {
 }
 
 std::optional<std::string> System::connect(std::string_view from, std::string_view to) {
-  auto lookup = [&](std::string_view name, std::optional<SignalId>& id) -> std::optional<std::string> {
-    id = signals_.find(name);
-    if (id) return std::nullopt;
-    std::vector<std::string> names;
-    for (std::size_t i = 0; i < signals_.size(); ++i) names.push_back(signals_.info(SignalId{std::uint32_t(i)}).name);
-    std::string msg = fmt::format("no signal '{}'", name);
-    if (auto near = closest_match(name, names)) msg += fmt::format("; did you mean '{}'?", *near);
-    return msg;
-  };
-  std::optional<SignalId> a, b;
-  if (auto e = lookup(from, a)) return e;
-  if (auto e = lookup(to, b)) return e;
+  const auto a = signals_.find(from);
+  if (!a) return signals_.why_not_a_signal(from);
+  const auto b = signals_.find(to);
+  if (!b) return signals_.why_not_a_signal(to);
   return signals_.connect(*a, *b);
 }
 
 std::vector<std::string> System::step_sequence() const {
   std::vector<std::string> names;
+  std::vector<bool> placed(components_.size(), false);
   for (const std::string& n : options_.step_order)
-    for (std::size_t i = 0; i < components_.size(); ++i)
-      if (wants_step_[i] && components_[i]->name() == n) names.push_back(n);
+    if (const auto it = index_.find(n); it != index_.end() && wants_step_[it->second] && !placed[it->second]) {
+      names.push_back(n);
+      placed[it->second] = true;
+    }
   for (std::size_t i = 0; i < components_.size(); ++i)
-    if (wants_step_[i] && std::find(names.begin(), names.end(), components_[i]->name()) == names.end())
-      names.push_back(components_[i]->name());
+    if (wants_step_[i] && !placed[i]) names.push_back(components_[i]->name());
   return names;
 }
 
@@ -143,21 +140,26 @@ void System::initialize(ResultFiles* results) {
   if (results_ && (options_.record.enabled || options_.record.mf4)) {
     std::vector<SignalId> columns;
     if (options_.record.signals.empty()) {
+      std::vector<bool> taken(signals_.size(), false);
       for (const auto& c : signals_.connections())
-        if (std::find(columns.begin(), columns.end(), c.from) == columns.end()) columns.push_back(c.from);
+        if (!taken[c.from.index]) {
+          taken[c.from.index] = true;
+          columns.push_back(c.from);
+        }
       // By name, so that the order of declarations in the scenario does not change the file.
       std::sort(columns.begin(), columns.end(),
                 [&](SignalId a, SignalId b) { return signals_.info(a).name < signals_.info(b).name; });
     } else {
       for (const std::string& name : options_.record.signals) {
         auto id = signals_.find(name);
-        if (!id) throw Error(errc::bad_scenario, fmt::format("cannot record '{}': no such signal", name));
+        if (!id) throw Error(errc::bad_scenario, fmt::format("cannot record: {}", signals_.why_not_a_signal(name)));
         columns.push_back(*id);
       }
     }
-    if (options_.record.enabled)
+    // A run that records nothing writes no file of time stamps alone.
+    if (options_.record.enabled && !columns.empty())
       recorder_ = std::make_unique<SampleRecorder>(signals_, columns, results_->open("signals.csv"));
-    if (options_.record.mf4)
+    if (options_.record.mf4 && !columns.empty())
       mf4_recorder_ = std::make_unique<Mf4Recorder>(signals_, std::move(columns), results_->open("signals.mf4"));
   }
 

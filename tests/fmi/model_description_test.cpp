@@ -23,14 +23,14 @@ ModelDescription sample() {
   md.default_experiment.step_size = 0.001;
   md.log_categories = {"logEvents", "logStatusError"};
   ScalarVariable k{"k", 0, "gain", BaseType::real, Causality::parameter, Variability::fixed, Initial::exact,
-                   Value{2.0}, ""};
+                   Value{2.0}, "", ""};
   ScalarVariable shape{"shape", 1, "", BaseType::string, Causality::parameter, Variability::fixed, {},
-                       Value{std::string("step")}, ""};
-  ScalarVariable u{"u", 2, "", BaseType::real, Causality::input, Variability::continuous, {}, Value{0.5}, "m/s"};
-  ScalarVariable on{"on", 3, "", BaseType::boolean, Causality::input, Variability::discrete, {}, Value{true}, ""};
-  ScalarVariable y{"second.y", 4, "", BaseType::real, Causality::output, Variability::continuous, {}, {}, "m/s"};
-  ScalarVariable n{"n", 5, "", BaseType::integer, Causality::output, Variability::discrete, Initial::calculated, {}, ""};
-  ScalarVariable x{"x", 6, "", BaseType::real, Causality::output, Variability::continuous, Initial::exact, Value{1.0}, "V"};
+                       Value{std::string("step")}, "", ""};
+  ScalarVariable u{"u", 2, "", BaseType::real, Causality::input, Variability::continuous, {}, Value{0.5}, "m/s", ""};
+  ScalarVariable on{"on", 3, "", BaseType::boolean, Causality::input, Variability::discrete, {}, Value{true}, "", ""};
+  ScalarVariable y{"second.y", 4, "", BaseType::real, Causality::output, Variability::continuous, {}, {}, "m/s", ""};
+  ScalarVariable n{"n", 5, "", BaseType::integer, Causality::output, Variability::discrete, Initial::calculated, {}, "", ""};
+  ScalarVariable x{"x", 6, "", BaseType::real, Causality::output, Variability::continuous, Initial::exact, Value{1.0}, "V", ""};
   md.variables = {k, shape, u, on, y, n, x};
   return md;
 }
@@ -138,9 +138,13 @@ constexpr const char* foreign = R"(<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="BouncingBall" guid="{8c4e810f-3df3-4a00-8276-176fa3c9f003}">
 	<ModelExchange modelIdentifier="BouncingBall"/>
 	<CoSimulation modelIdentifier="BouncingBall" canHandleVariableCommunicationStepSize="true"/>
+	<TypeDefinitions>
+		<SimpleType name="Length"><Real quantity="Length" unit="m"/></SimpleType>
+		<SimpleType name="M"><Enumeration><Item name="falling" value="1"/><Item name="resting" value="-4" description="on the ground"/></Enumeration></SimpleType>
+	</TypeDefinitions>
 	<ModelVariables>
 		<ScalarVariable name="time" valueReference="0" causality="independent"><Real/></ScalarVariable>
-		<ScalarVariable name="h" valueReference="1" causality="output" initial="exact"><Real start="1"/></ScalarVariable>
+		<ScalarVariable name="h" valueReference="1" causality="output" initial="exact"><Real declaredType="Length" start="1"/></ScalarVariable>
 		<ScalarVariable name="mode" valueReference="1" variability="discrete" causality="output"><Enumeration declaredType="M"/></ScalarVariable>
 		<ScalarVariable name="g" valueReference="2" causality="parameter" variability="fixed"><Real start="-9.81" unit="m/s2"/></ScalarVariable>
 	</ModelVariables>
@@ -157,6 +161,13 @@ TEST(FmiModelDescription, ReadsOtherToolsFiles) {
   EXPECT_EQ(md.variables[0].causality, Causality::independent);
   EXPECT_EQ(md.variables[1].variability, Variability::continuous);  // the default
   EXPECT_EQ(md.variables[2].type, BaseType::integer);               // an Enumeration is an fmi2Integer
+  EXPECT_EQ(md.variables[2].enumeration, "M");
+  EXPECT_EQ(md.variables[1].unit, "m");  // from its declared type
+  ASSERT_NE(md.find_enumeration("M"), nullptr);
+  EXPECT_EQ(md.find_enumeration("M")->item_list(), "falling = 1, resting = -4");
+  EXPECT_EQ(md.find_enumeration("M")->find(-4)->description, "on the ground");
+  EXPECT_EQ(md.find_enumeration("M")->find("falling")->value, 1);
+  EXPECT_EQ(md.find_enumeration("Length"), nullptr);  // a Real type, not an Enumeration
   EXPECT_EQ(std::get<double>(*md.variables[3].start), -9.81);
   EXPECT_EQ(md.variables[3].unit, "m/s2");
 }
@@ -193,6 +204,24 @@ TEST(FmiModelDescription, ReaderNamesWhatIsWrong) {
                  "bad.xml: variable 'u': start=\"zero\" is not a Real value");
   expect_refused(head + R"(<ScalarVariable name="u" valueReference="0" causality="input"></ScalarVariable>)" + tail,
                  "bad.xml: variable 'u' has no type element (Real, Integer, Boolean, String)");
+
+  const auto with_types = [](const std::string& items, const std::string& variable) {
+    return R"(<fmiModelDescription fmiVersion="2.0" modelName="m" guid="g"><TypeDefinitions><SimpleType name="E"><Enumeration>)" +
+           items + "</Enumeration></SimpleType></TypeDefinitions><ModelVariables>" + variable +
+           "</ModelVariables></fmiModelDescription>";
+  };
+  const std::string one = R"(<Item name="a" value="1"/>)";
+  const std::string mode_output = R"(<ScalarVariable name="m" valueReference="0" causality="output" variability="discrete">)";
+  expect_refused(with_types(one, mode_output + "<Enumeration/></ScalarVariable>"),
+                 "bad.xml: variable 'm': an Enumeration needs a declaredType (an Enumeration of <TypeDefinitions>)");
+  expect_refused(with_types(one, mode_output + R"(<Enumeration declaredType="F"/></ScalarVariable>)"),
+                 "bad.xml: variable 'm': declaredType 'F' is not an Enumeration of <TypeDefinitions>");
+  expect_refused(with_types(one + R"(<Item name="a" value="2"/>)", ""), "bad.xml: Enumeration 'E': item 'a' is declared twice");
+  expect_refused(with_types(one + R"(<Item name="b" value="1"/>)", ""),
+                 "bad.xml: Enumeration 'E': items 'a' and 'b' have the same value 1");
+  expect_refused(with_types(R"(<Item name="a" value="x"/>)", ""),
+                 "bad.xml: Enumeration 'E': item 'a' has value \"x\", which is not an integer");
+  expect_refused(with_types("", ""), "bad.xml: Enumeration 'E' has no items");
 }
 
 TEST(FmiModelDescription, AModelIdentifierMustBeACIdentifier) {

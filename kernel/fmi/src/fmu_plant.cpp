@@ -78,6 +78,10 @@ SignalType port_type(BaseType t) {
   }
 }
 
+std::string quoted_start(const ScalarVariable& v) {
+  return v.start ? fmt::format("\"{}\"", to_xml_text(*v.start)) : std::string("(none)");
+}
+
 std::filesystem::path make_private_dir() {
   std::string pattern = (std::filesystem::temp_directory_path() / "vecusim-fmu-XXXXXX").string();
   if (mkdtemp(pattern.data()) == nullptr)
@@ -130,10 +134,6 @@ FmuPlant::FmuPlant(std::string name, const std::filesystem::path& fmu, std::uint
                        platforms.empty() ? "no binaries at all" : "binaries for: " + platforms));
     }
     binary_ = std::make_unique<Fmi2Binary>(Fmi2Binary::load(so));
-    for (const ScalarVariable& v : description_.variables)
-      if ((v.causality == Causality::input || v.causality == Causality::output) && v.type == BaseType::string)
-        fail(fmt::format("variable '{}' is a String {}; ports are real, integer or boolean",
-                         v.name, to_string(v.causality)));
 
     state_->instance_name = this->name();
     const fmi2CallbackFunctions callbacks{&log_message, nullptr, nullptr, nullptr, state_.get()};
@@ -176,6 +176,13 @@ void FmuPlant::configure(ComponentContext& ctx) {
   for (const ScalarVariable& v : description_.variables) {
     if (v.causality != Causality::input && v.causality != Causality::output) continue;
     const bool in = v.causality == Causality::input;
+    if (v.type == BaseType::string) {
+      ctx.add_unconnectable(v.name, fmt::format("it is a String {} and signals are real, integer or boolean; {}",
+                                                to_string(v.causality),
+                                                in ? fmt::format("the FMU keeps its start value {}", quoted_start(v))
+                                                   : std::string("its value is not read")));
+      continue;
+    }
     const SignalId id = ctx.add_port(v.name, port_type(v.type), in ? PortDirection::input : PortDirection::output,
                                      start_bits(v), v.unit);
     Group& g = v.type == BaseType::real      ? (in ? real_in_ : real_out_)
@@ -291,6 +298,26 @@ void FmuPlant::finish(ComponentContext&) noexcept {
   state_->component = nullptr;
 }
 
+std::vector<std::string> FmuPlant::details() const {
+  std::vector<std::string> lines;
+  for (const ScalarVariable& v : description_.variables) {
+    if (v.causality != Causality::parameter) continue;
+    const std::string type = v.enumeration.empty() ? std::string(to_string(v.type)) : "Enumeration " + v.enumeration;
+    std::string start = v.start ? to_xml_text(*v.start) : "(none)";
+    if (v.type == BaseType::string) start = quoted_start(v);
+    if (const EnumerationType* e = description_.find_enumeration(v.enumeration); e && v.start)
+      if (const auto* item = e->find(std::get<std::int32_t>(*v.start))) start = item->name;
+    lines.push_back(fmt::format("parameter {}: {}, start {}{}{}", v.name, type, start, v.unit.empty() ? "" : " ", v.unit));
+  }
+  for (const EnumerationType& e : description_.enumerations) {
+    std::string users;
+    for (const ScalarVariable& v : description_.variables)
+      if (v.enumeration == e.name) users += fmt::format("{}{}", users.empty() ? "" : ", ", v.name);
+    if (!users.empty()) lines.push_back(fmt::format("enumeration {} ({}): {}", e.name, users, e.item_list()));
+  }
+  return lines;
+}
+
 void FmuPlant::report(nlohmann::json& summary) const {
   nlohmann::json& entry = summary["fmus"][name()];
   entry["file"] = fmu_file_.string();
@@ -298,6 +325,31 @@ void FmuPlant::report(nlohmann::json& summary) const {
   entry["guid"] = description_.guid;
   entry["steps"] = steps_;
 }
+
+namespace {
+
+// An Enumeration parameter is given by an item's name ("Sport") or value (3).
+std::int32_t enumeration_value(const EnumerationType& e, const ConfigTable& params, const std::string& key) {
+  const toml::node& node = *params.raw().get(key);
+  if (node.is_string()) {
+    const std::string name = params.get<std::string>(key);
+    if (const auto* item = e.find(name)) return item->value;
+    std::vector<std::string> names;
+    for (const auto& i : e.items) names.push_back(i.name);
+    std::string hint;
+    if (auto near = closest_match(name, names)) hint = fmt::format("; did you mean '{}'?", *near);
+    params.fail(key, fmt::format("is '{}', which is not an item of Enumeration {} ({}){}", name, e.name, e.item_list(),
+                                 hint));
+  }
+  if (!node.is_integer())
+    params.fail(key, fmt::format("must be an item of Enumeration {}, by name or value ({})", e.name, e.item_list()));
+  const std::int64_t x = params.get<std::int64_t>(key);
+  const auto* item = x >= INT32_MIN && x <= INT32_MAX ? e.find(static_cast<std::int32_t>(x)) : nullptr;
+  if (item == nullptr) params.fail(key, fmt::format("is {}, which is not a value of Enumeration {} ({})", x, e.name, e.item_list()));
+  return item->value;
+}
+
+}  // namespace
 
 std::unique_ptr<Component> make_fmu_plant(const std::string& name, const ConfigTable& entry, const ConfigTable& params) {
   const std::filesystem::path file = entry.get_path("fmu");
@@ -332,6 +384,10 @@ std::unique_ptr<Component> make_fmu_plant(const std::string& name, const ConfigT
     switch (v->type) {
       case BaseType::real: plant->set_parameter(k, Value{params.get<double>(k)}); break;
       case BaseType::integer: {
+        if (const EnumerationType* e = md.find_enumeration(v->enumeration)) {
+          plant->set_parameter(k, Value{enumeration_value(*e, params, k)});
+          break;
+        }
         const std::int64_t x = params.get<std::int64_t>(k);
         params.require(x >= INT32_MIN && x <= INT32_MAX, k, "does not fit an FMI Integer (32 bits)");
         plant->set_parameter(k, Value{static_cast<std::int32_t>(x)});

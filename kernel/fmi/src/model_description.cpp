@@ -185,7 +185,11 @@ E read_enum(pugi::xml_node node, const char* name, E fallback, std::optional<E> 
   return *v;
 }
 
-ScalarVariable read_variable(pugi::xml_node n, const std::string& source) {
+// The units of <TypeDefinitions>' Real types, by type name: a Real variable without a unit
+// of its own has its declaredType's.
+using TypeUnits = std::map<std::string, std::string, std::less<>>;
+
+ScalarVariable read_variable(pugi::xml_node n, const TypeUnits& type_units, const std::string& source) {
   ScalarVariable v;
   v.name = required(n, "name", source);
   const std::string vr = required(n, "valueReference", source);
@@ -215,9 +219,44 @@ ScalarVariable read_variable(pugi::xml_node n, const std::string& source) {
     if (!v.start)
       bad(source, fmt::format("variable '{}': start=\"{}\" is not a {} value", v.name, start.value(), type_name));
   }
-  if (v.type == BaseType::real) v.unit = type.attribute("unit").value();
+  if (v.type == BaseType::real) {
+    v.unit = type.attribute("unit").value();
+    if (const auto it = type_units.find(std::string_view(type.attribute("declaredType").value()));
+        v.unit.empty() && it != type_units.end())
+      v.unit = it->second;
+  }
+  if (type_name == "Enumeration") {
+    v.enumeration = type.attribute("declaredType").value();
+    if (v.enumeration.empty())
+      bad(source, fmt::format("variable '{}': an Enumeration needs a declaredType (an Enumeration of "
+                              "<TypeDefinitions>)",
+                              v.name));
+  }
   if (auto problem = check_variable(v)) bad(source, *problem);
   return v;
+}
+
+EnumerationType read_enumeration(pugi::xml_node simple_type, pugi::xml_node enumeration, const std::string& source) {
+  EnumerationType e;
+  e.name = required(simple_type, "name", source);
+  e.description = simple_type.attribute("description").value();
+  for (pugi::xml_node item : enumeration.children("Item")) {
+    EnumerationType::Item i;
+    i.name = required(item, "name", source);
+    const auto value = parse_xml_value(BaseType::integer, required(item, "value", source));
+    if (!value)
+      bad(source, fmt::format("Enumeration '{}': item '{}' has value \"{}\", which is not an integer", e.name, i.name,
+                              item.attribute("value").value()));
+    i.value = std::get<std::int32_t>(*value);
+    i.description = item.attribute("description").value();
+    if (e.find(i.name)) bad(source, fmt::format("Enumeration '{}': item '{}' is declared twice", e.name, i.name));
+    if (const auto* same = e.find(i.value))
+      bad(source, fmt::format("Enumeration '{}': items '{}' and '{}' have the same value {}", e.name, same->name, i.name,
+                              i.value));
+    e.items.push_back(std::move(i));
+  }
+  if (e.items.empty()) bad(source, fmt::format("Enumeration '{}' has no items", e.name));
+  return e;
 }
 
 }  // namespace
@@ -226,6 +265,30 @@ const ScalarVariable* ModelDescription::find(std::string_view name) const noexce
   for (const ScalarVariable& v : variables)
     if (v.name == name) return &v;
   return nullptr;
+}
+
+const EnumerationType* ModelDescription::find_enumeration(std::string_view name) const noexcept {
+  for (const EnumerationType& e : enumerations)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+const EnumerationType::Item* EnumerationType::find(std::string_view item_name) const noexcept {
+  for (const Item& i : items)
+    if (i.name == item_name) return &i;
+  return nullptr;
+}
+
+const EnumerationType::Item* EnumerationType::find(std::int32_t item_value) const noexcept {
+  for (const Item& i : items)
+    if (i.value == item_value) return &i;
+  return nullptr;
+}
+
+std::string EnumerationType::item_list() const {
+  std::string out;
+  for (const Item& i : items) out += fmt::format("{}{} = {}", out.empty() ? "" : ", ", i.name, i.value);
+  return out;
 }
 
 std::string to_xml(const ModelDescription& md) { return render(build_document(md)); }
@@ -282,13 +345,27 @@ ModelDescription parse_model_description(std::string_view xml, const std::string
   }
   for (pugi::xml_node c : root.child("LogCategories").children("Category"))
     md.log_categories.emplace_back(c.attribute("name").value());
+  TypeUnits type_units;
+  for (pugi::xml_node t : root.child("TypeDefinitions").children("SimpleType"))
+    if (pugi::xml_node real = t.child("Real"); real && *real.attribute("unit").value())
+      type_units.emplace(t.attribute("name").value(), real.attribute("unit").value());
+  for (pugi::xml_node t : root.child("TypeDefinitions").children("SimpleType"))
+    if (pugi::xml_node e = t.child("Enumeration")) {
+      md.enumerations.push_back(read_enumeration(t, e, source));
+      if (md.enumerations.size() > 1 &&
+          md.find_enumeration(md.enumerations.back().name) != &md.enumerations.back())
+        bad(source, fmt::format("Enumeration '{}' is declared twice", md.enumerations.back().name));
+    }
   pugi::xml_node vars = root.child("ModelVariables");
   if (!vars) bad(source, "there is no <ModelVariables> element");
   std::set<std::string> names;
   for (pugi::xml_node n : vars.children("ScalarVariable")) {
-    md.variables.push_back(read_variable(n, source));
-    if (!names.insert(md.variables.back().name).second)
-      bad(source, fmt::format("variable '{}' is declared twice", md.variables.back().name));
+    md.variables.push_back(read_variable(n, type_units, source));
+    const ScalarVariable& v = md.variables.back();
+    if (!names.insert(v.name).second) bad(source, fmt::format("variable '{}' is declared twice", v.name));
+    if (!v.enumeration.empty() && !md.find_enumeration(v.enumeration))
+      bad(source, fmt::format("variable '{}': declaredType '{}' is not an Enumeration of <TypeDefinitions>", v.name,
+                              v.enumeration));
   }
   return md;
 }

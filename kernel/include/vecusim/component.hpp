@@ -17,6 +17,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -51,6 +52,9 @@ class ComponentContext {
   SignalId add_port(std::string_view port, SignalType type, PortDirection direction, std::uint64_t initial,
                     std::string unit = {});
   SignalStore& signals() noexcept;
+  /// A variable of the component that no signal type holds (configure only): it gets no
+  /// port, and a connection to "<component>.<port>" is refused with `reason`.
+  void add_unconnectable(std::string_view port, std::string reason);
 
   /// Asks for step(t, h) at every macro step.
   void set_stepped();
@@ -109,6 +113,9 @@ class Component {
   virtual void report(nlohmann::json& /*summary*/) const {}
   /// Lines for the console summary at the end of `vecusim run`; empty for none.
   virtual std::string summary_text() const { return {}; }
+  /// What `vecusim check` lists under the component beyond its ports, one line each (an
+  /// FMU's parameters and enumerations); empty for none.
+  virtual std::vector<std::string> details() const { return {}; }
 
  private:
   std::string name_;

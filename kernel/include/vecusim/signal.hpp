@@ -18,6 +18,8 @@
 #include <bit>
 #include <concepts>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -88,6 +90,16 @@ class SignalStore {
   const PortInfo& info(SignalId id) const { return ports_.at(id.index); }
   std::size_t size() const noexcept { return ports_.size(); }
 
+  /// A name that a component knows but that is no signal (an FMU's String variable, which
+  /// no signal type holds): connecting or recording it is refused with `reason`. Ports and
+  /// these names share one space; a duplicate throws as add() does.
+  void add_unconnectable(std::string name, std::string reason);
+  /// Name and reason of each, in declaration order.
+  const std::vector<std::pair<std::string, std::string>>& unconnectable() const noexcept { return unconnectable_; }
+  /// Why `name` is not a signal, for a message: "no signal 'x'; did you mean 'y'?" or
+  /// "'x' cannot be connected: <reason>".
+  std::string why_not_a_signal(std::string_view name) const;
+
   /// Joins an output to an input. Returns the reason when it cannot: not an output, not an
   /// input, types that differ, or an input that already has a source.
   std::optional<std::string> connect(SignalId from, SignalId to);
@@ -107,7 +119,11 @@ class SignalStore {
   std::uint64_t bits(SignalId id) const noexcept { return values_[id.index]; }
   void write_bits(SignalId id, std::uint64_t bits) noexcept {
     values_[id.index] = bits;
-    if (coupling_ == Coupling::gauss_seidel) propagate(id.index);
+    if (coupling_ == Coupling::gauss_seidel) {
+      if (fanout_stale_) [[unlikely]]
+        rebuild_fanout();
+      propagate(id.index);
+    }
   }
   template <SignalValue T>
   T read(SignalId id) const noexcept { return from_bits<T>(values_[id.index]); }
@@ -130,8 +146,13 @@ class SignalStore {
   std::vector<std::uint32_t> source_;  // per slot: the output feeding it, or UINT32_MAX
   std::vector<Connection> connections_;
   // Gauss-Seidel fan-out, compressed: inputs fed by slot s are fanout_[fanout_begin_[s] .. fanout_begin_[s+1]).
+  // Rebuilt at the first write after ports or connections changed, so that declaring n
+  // ports and connections costs O(n), not O(n^2).
   std::vector<std::uint32_t> fanout_begin_;
   std::vector<std::uint32_t> fanout_;
+  bool fanout_stale_ = true;
+  std::map<std::string, std::uint32_t, std::less<>> index_;  // name -> port; unconnectable names -> UINT32_MAX
+  std::vector<std::pair<std::string, std::string>> unconnectable_;
 };
 
 /// A typed handle to an output port: write() publishes a value.

@@ -12,6 +12,8 @@
 // Between the two, events of other phases at t_k run (bus deliveries, vECU tasks).
 #pragma once
 
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -102,6 +104,7 @@ class System {
   Kernel kernel_;
   SignalStore signals_;
   std::vector<std::unique_ptr<Component>> components_;
+  std::map<std::string, std::size_t, std::less<>> index_;  // name -> position in components_
   std::vector<std::unique_ptr<ComponentContext>> contexts_;
   std::vector<bool> wants_step_;
   std::vector<Component*> stepped_;

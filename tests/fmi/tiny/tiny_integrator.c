@@ -1,42 +1,20 @@
 /* A tiny FMI 2.0 Co-Simulation FMU in plain C, with nothing of vecusim: the importer is
  * tested against it so that import is not only tested against vecusim's own export. Its
- * declarations are typed here from the standard (not taken from vecusim's fmi2.h), so a
- * mistake in one of them shows as a disagreement.
+ * declarations are in fmi2_types.h, typed from the standard.
  *
  * Model: x' = k * u, forward Euler over each communication step (u held):
  *   x(t + h) = x(t) + k * u(t) * h,   n = steps taken,   positive = x > 0
  * Variables (modelDescription.xml): Real k (vr 0, parameter), u (1, input), x (2, output),
  * x0 (3, parameter: x after initialization); Integer n (0, output); Boolean positive (0,
- * output); String label (0, parameter, reported in the log on initialization). */
+ * output); String label (0, parameter, reported in the log on initialization). The
+ * functions it does not implement are in fmi2_common.c. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define EXPORT __attribute__((visibility("default")))
-
-typedef void* fmi2Component;
-typedef void* fmi2ComponentEnvironment;
-typedef void* fmi2FMUstate;
-typedef unsigned int fmi2ValueReference;
-typedef double fmi2Real;
-typedef int fmi2Integer;
-typedef int fmi2Boolean;
-typedef char fmi2Char;
-typedef const fmi2Char* fmi2String;
-typedef char fmi2Byte;
-typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
-typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
-typedef enum { fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated } fmi2StatusKind;
-typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-typedef struct {
-  fmi2CallbackLogger logger;
-  void* (*allocateMemory)(size_t, size_t);
-  void (*freeMemory)(void*);
-  void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-  fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
+#include "fmi2_types.h"
 
 #define GUID "{5b1d0c52-7a3e-4c55-9b1e-tiny-integrator}"
 
@@ -59,13 +37,6 @@ static void log_error(Tiny* t, const char* format, ...) {
   vsnprintf(text, sizeof text, format, args);
   va_end(args);
   t->cb.logger(t->cb.componentEnvironment, t->name, fmi2Error, "logStatusError", "%s", text);
-}
-
-EXPORT const char* fmi2GetTypesPlatform(void) { return "default"; }
-EXPORT const char* fmi2GetVersion(void) { return "2.0"; }
-EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n, const fmi2String cats[]) {
-  (void)c, (void)on, (void)n, (void)cats;
-  return fmi2OK;
 }
 
 EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources,
@@ -219,57 +190,8 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t0, fmi2Real h, fmi2Boole
   return fmi2OK;
 }
 
-/* Everything this FMU does not do. */
-EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* s) { (void)c, (void)s; return fmi2Error; }
-EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) { (void)c, (void)s; return fmi2Error; }
-EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* s) { (void)c, (void)s; return fmi2Error; }
-EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t* n) {
-  (void)c, (void)s, (void)n;
-  return fmi2Error;
-}
-EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t n) {
-  (void)c, (void)s, (void)b, (void)n;
-  return fmi2Error;
-}
-EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte b[], size_t n, fmi2FMUstate* s) {
-  (void)c, (void)b, (void)n, (void)s;
-  return fmi2Error;
-}
-EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[], size_t nu,
-                                               const fmi2ValueReference k[], size_t nk, const fmi2Real dk[],
-                                               fmi2Real du[]) {
-  (void)c, (void)u, (void)nu, (void)k, (void)nk, (void)dk, (void)du;
-  return fmi2Error;
-}
-EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n,
-                                              const fmi2Integer o[], const fmi2Real v[]) {
-  (void)c, (void)vr, (void)n, (void)o, (void)v;
-  return fmi2Error;
-}
-EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n,
-                                               const fmi2Integer o[], fmi2Real v[]) {
-  (void)c, (void)vr, (void)n, (void)o, (void)v;
-  return fmi2Error;
-}
-EXPORT fmi2Status fmi2CancelStep(fmi2Component c) { (void)c; return fmi2Error; }
-EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* v) {
-  (void)c, (void)s, (void)v;
-  return fmi2Error;
-}
 EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* v) {
   if (s != fmi2LastSuccessfulTime) return fmi2Error;
   *v = ((Tiny*)c)->time;
   return fmi2OK;
-}
-EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer* v) {
-  (void)c, (void)s, (void)v;
-  return fmi2Error;
-}
-EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* v) {
-  (void)c, (void)s, (void)v;
-  return fmi2Error;
-}
-EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String* v) {
-  (void)c, (void)s, (void)v;
-  return fmi2Error;
 }

@@ -15,10 +15,18 @@
 // the FMU does not have. Every FMU gets its own copy of its binary, so two plants of one
 // FMU do not share the binary's global variables.
 //
-// Ports: each Real, Integer or Boolean variable of causality input becomes an input port,
-// each of causality output an output port, named "<plant>.<variable name>", with the
-// variable's type, start value and unit. String inputs and outputs have no port type and
-// are refused.
+// Variables, by type and causality (FMI 2.0):
+//   Real, Integer, Boolean  input / output: a real, integer or boolean port named
+//                           "<plant>.<variable name>", with the variable's start value and unit
+//   Enumeration             input / output: an integer port (an fmi2Integer at the C interface)
+//   String                  input / output: no port (signals hold no text): the input keeps its
+//                           start value, the output is not read; `vecusim check` lists them as
+//                           not connectable, and a [[connect]] to one says so
+//   any type                parameter: settable in `params` (Real: a number, Integer: an
+//                           integer, Boolean: true/false, String: a string, Enumeration: an
+//                           item's name or value); listed by `vecusim check` with its start
+//   any type                calculatedParameter, local, independent: not reached
+// An FMU is imported whatever types its variables have.
 //
 // Stepping: initialize() runs fmi2SetupExperiment (start 0, no stop time), sets the
 // parameters, enters and exits initialization mode and publishes the outputs. step(t, h)
@@ -60,6 +68,8 @@ class FmuPlant final : public Component {
   void step(TimePoint t, Duration h) override;
   void finish(ComponentContext& ctx) noexcept override;
   void report(nlohmann::json& summary) const override;
+  /// Its parameters with type and start, and its Enumeration types with their items.
+  std::vector<std::string> details() const override;
 
   /// What the FMU logged (the last lines kept), for messages and tests.
   const std::vector<std::string>& log() const noexcept;

@@ -45,6 +45,23 @@ struct DefaultExperiment {
   std::optional<double> step_size;
 };
 
+/// An <Enumeration> SimpleType of <TypeDefinitions>: its items in file order.
+struct EnumerationType {
+  struct Item {
+    std::string name;
+    std::int32_t value = 0;
+    std::string description;
+  };
+  std::string name;
+  std::string description;
+  std::vector<Item> items;
+
+  const Item* find(std::string_view item_name) const noexcept;
+  const Item* find(std::int32_t item_value) const noexcept;
+  /// "Off = 1, Eco = 2, Sport = 3", for messages and `vecusim check`.
+  std::string item_list() const;
+};
+
 struct ModelDescription {
   std::string model_name;
   std::string guid;
@@ -56,9 +73,11 @@ struct ModelDescription {
   bool has_model_exchange = false;                ///< read only: a <ModelExchange> element exists
   DefaultExperiment default_experiment;
   std::vector<std::string> log_categories;
+  std::vector<EnumerationType> enumerations;  ///< read only: the writer writes none
   std::vector<ScalarVariable> variables;
 
   const ScalarVariable* find(std::string_view name) const noexcept;
+  const EnumerationType* find_enumeration(std::string_view name) const noexcept;
 };
 
 /// The XML text (UTF-8, with declaration). Throws vecusim::Error (bad_value) naming the
@@ -76,8 +95,9 @@ bool is_c_identifier(std::string_view s);
 /// Reads modelDescription.xml; `source` names it in messages. Throws vecusim::Error
 /// (bad_input_file): "<source>: <what is wrong>" for malformed XML, a missing required
 /// attribute, an unknown enumeration value, a modelIdentifier that is not a C identifier
-/// (it names a file to load: "../x" would lead out of the FMU) or a variable that breaks a rule. Attributes
-/// the importer does not use are ignored.
+/// (it names a file to load: "../x" would lead out of the FMU), a variable that breaks a rule,
+/// an Enumeration type with two items of one name or value, or an Enumeration variable
+/// whose declaredType is no such type. Attributes the importer does not use are ignored.
 ModelDescription parse_model_description(std::string_view xml, const std::string& source);
 
 }  // namespace vecusim::fmi

@@ -56,6 +56,10 @@ struct ScalarVariable {
   std::optional<Initial> initial;                     ///< as written; nothing = the default
   std::optional<Value> start;
   std::string unit;  ///< Real only; empty = none
+  /// For an <Enumeration> variable (read only: the writer writes none): the name of its
+  /// type in ModelDescription::enumerations. Its base type is integer, as at the C
+  /// interface (fmi2GetInteger); empty for every other variable.
+  std::string enumeration;
 };
 
 /// The `initial` in effect: the one given or the combination's default (nothing where the
