@@ -4,6 +4,7 @@ add_library(vecusim_app
   run_commands.cpp
   run_scenario.cpp
   interrupt.cpp
+  supervisor.cpp
   can_commands.cpp
   dbc_commands.cpp
   trace_commands.cpp

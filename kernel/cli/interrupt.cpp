@@ -5,16 +5,18 @@ namespace {
 
 // What a signal handler may write (C++ [support.signal]).
 volatile std::sig_atomic_t received = 0;
+volatile std::sig_atomic_t reset_on_first = 1;
 
 extern "C" void note_signal(int signal) {
-  received = signal;
-  std::signal(signal, SIG_DFL);
+  if (received == 0) received = signal;
+  if (reset_on_first) std::signal(signal, SIG_DFL);
 }
 
 }  // namespace
 
-InterruptWatch::InterruptWatch() {
+InterruptWatch::InterruptWatch(bool second_signal_ends_process) {
   received = 0;
+  reset_on_first = second_signal_ends_process ? 1 : 0;
   struct sigaction action {};
   action.sa_handler = &note_signal;
   sigemptyset(&action.sa_mask);

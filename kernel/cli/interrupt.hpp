@@ -2,8 +2,10 @@
 // simulated time, with its results so far and a summary that says "interrupted".
 //
 // While an InterruptWatch lives, the first SIGINT or SIGTERM is only noted (signal() says
-// which) and the default action is put back, so that a second one ends the process at once,
-// as users expect of a program that does not react. The destructor restores what was
+// which). By default the default action is then put back, so that a second one ends the
+// process at once, as users expect of a program that does not react; in a supervised run's
+// child the watching process does that instead (supervisor.hpp), and further signals are
+// ignored here (a Ctrl-C reaches both processes). The destructor restores what was
 // installed before. A SIGINT that was ignored when the watch began stays ignored.
 #pragma once
 
@@ -14,7 +16,7 @@ namespace vecusim::cli {
 
 class InterruptWatch {
  public:
-  InterruptWatch();
+  explicit InterruptWatch(bool second_signal_ends_process = true);
   ~InterruptWatch();
   InterruptWatch(const InterruptWatch&) = delete;
   InterruptWatch& operator=(const InterruptWatch&) = delete;

@@ -14,6 +14,7 @@
 #include "builtin.hpp"
 #include "commands.hpp"
 #include "run_scenario.hpp"
+#include "supervisor.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/scenario.hpp"
 
@@ -25,6 +26,8 @@ struct RunArgs {
   std::string out;
   std::string stop_time;
   std::vector<std::string> overrides;
+  std::string max_wall_time;
+  bool in_process = false;
   bool quiet = false;
 };
 
@@ -44,6 +47,34 @@ void print_summary(const RunOutcome& outcome) {
     if (e.code().value() == EPIPE) return;
     throw CommandFailed(1, fmt::format("error: cannot write the summary to standard output: {} (the results are in {})",
                                        std::strerror(e.code().value()), outcome.out.string()));
+  }
+}
+
+// Prints the summary and gives the exit status of a run that this process ran or watched.
+int finish_run(const RunOutcome& outcome, bool quiet) {
+  try {
+    if (!quiet) print_summary(outcome);
+  } catch (const CommandFailed& e) {
+    std::fputs(e.what(), stderr);
+    std::fputc('\n', stderr);
+    return e.code;
+  }
+  if (outcome.interrupted_by != 0) return 128 + outcome.interrupted_by;
+  if (outcome.exit_code) return *outcome.exit_code;
+  return outcome.ok ? 0 : 1;
+}
+
+// In the child, an error after the fork must end the child through end_child(), so that
+// the parent does not take it for a plug-in's exit().
+RunOutcome run_in_child_or_here(const RunRequest& request, Supervisor& supervisor) {
+  try {
+    return run_scenario(request);
+  } catch (const std::exception& e) {
+    if (!supervisor.in_child()) throw;
+    const auto* error = dynamic_cast<const Error*>(&e);
+    std::fputs(error ? e.what() : fmt::format("error: {}", e.what()).c_str(), stderr);
+    std::fputc('\n', stderr);
+    supervisor.end_child(error && is_input_error(error->code()) ? 2 : 1);
   }
 }
 
@@ -107,6 +138,10 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--stop-time", run_args->stop_time, "Override [simulation] stop_time, e.g. 10s");
   run->add_option("--set", run_args->overrides, "Override a scenario value: KEY.PATH=VALUE (repeatable)");
   run->add_flag("--quiet,-q", run_args->quiet, "Print nothing but errors");
+  run->add_option("--max-wall-time", run_args->max_wall_time,
+                  "Stop a run that takes longer than this wall-clock time, e.g. 10min (it fails, naming where it was)");
+  run->add_flag("--in-process", run_args->in_process,
+                "Run in this process instead of a watched child process (for a debugger)");
   run->callback([run_args] {
     RunRequest request;
     request.scenario = run_args->scenario;
@@ -115,10 +150,26 @@ void add_run_commands(CLI::App& app) {
     if (!run_args->stop_time.empty())
       request.overrides.insert(request.overrides.begin(), "simulation.stop_time=" + run_args->stop_time);
     request.progress = run_args->quiet ? Progress::none : (isatty(STDOUT_FILENO) ? Progress::bar : Progress::lines);
-    const RunOutcome outcome = run_scenario(request);
-    if (!run_args->quiet) print_summary(outcome);
-    if (outcome.interrupted_by != 0) throw CommandFailed(128 + outcome.interrupted_by, "");
-    if (!outcome.ok) throw CommandFailed(1, "");
+    std::optional<Duration> max_wall_time;
+    if (!run_args->max_wall_time.empty()) {
+      try {
+        max_wall_time = parse_duration(run_args->max_wall_time);
+      } catch (const Error& e) {
+        throw CommandFailed(2, fmt::format("error: --max-wall-time: {}", e.what()));
+      }
+      if (max_wall_time->count() <= 0) throw CommandFailed(2, "error: --max-wall-time must be positive");
+      if (run_args->in_process) throw CommandFailed(2, "error: --max-wall-time needs the supervised run (not --in-process)");
+    }
+    Supervisor supervisor(max_wall_time);
+    if (!run_args->in_process) request.supervisor = &supervisor;
+    const RunOutcome outcome = run_in_child_or_here(request, supervisor);
+    if (supervisor.in_child()) supervisor.end_child(finish_run(outcome, run_args->quiet));
+    if (outcome.exit_code && outcome.summary_text.empty()) {  // the child said everything
+      if (*outcome.exit_code != 0) throw CommandFailed(*outcome.exit_code, "");
+      return;
+    }
+    const int code = finish_run(outcome, run_args->quiet);
+    if (code != 0) throw CommandFailed(code, "");
   });
 
   auto check_args = std::make_shared<CheckArgs>();

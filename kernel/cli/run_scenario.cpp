@@ -10,6 +10,7 @@
 
 #include "builtin.hpp"
 #include "interrupt.hpp"
+#include "supervisor.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/report/run_report.hpp"
 #include "vecusim/restbus/trace_recorder.hpp"
@@ -80,6 +81,43 @@ class ProgressPrinter {
   bool drawn_ = false;
 };
 
+// What summary.json says of every run, however it ended.
+nlohmann::json summary_head(const RunRequest& request, const SimulationSettings& settings, const RunOutcome& outcome,
+                            TimePoint reached, double wall) {
+  nlohmann::json summary;
+  summary["scenario"] = settings.name;
+  summary["scenario_file"] = request.scenario.string();
+  summary["status"] = outcome.ok ? "ok" : outcome.interrupted_by != 0 ? "interrupted" : "failed";
+  if (!outcome.ok) summary["message"] = outcome.message;
+  summary["sim_time_s"] = to_seconds(reached);
+  summary["stop_time_s"] = to_seconds(settings.stop_time);
+  summary["macro_step_s"] = to_seconds(settings.system.macro_step);
+  summary["coupling"] = settings.system.coupling == Coupling::jacobi ? "jacobi" : "gauss-seidel";
+  summary["seed"] = settings.system.seed;
+  summary["wall_time_s"] = wall;
+  summary["realtime_factor"] = wall > 0 ? to_seconds(reached) / wall : 0.0;
+  return summary;
+}
+
+// The watching process, after a child that did not complete: the child's files so far
+// under their names, and a summary that says what ended it.
+RunOutcome after_lost_child(const Supervisor::Ending& ending, const RunRequest& request,
+                            const SimulationSettings& settings, ResultFiles& results, RunOutcome outcome, double wall) {
+  outcome.ok = false;
+  outcome.interrupted_by = ending.interrupted_by;
+  outcome.exit_code = ending.interrupted_by != 0 ? 128 + ending.interrupted_by : 1;
+  outcome.message = ending.message;
+  results.adopt_partials(run_files_but_report());
+  nlohmann::json summary = summary_head(request, settings, outcome, ending.reached, wall);
+  results.write_now("summary.json", summary.dump(2) + "\n");
+  results.remove_unwritten(run_files_but_report());
+  results.remove_unwritten(std::array<std::string_view, 1>{"report.html"});
+  outcome.summary_text = fmt::format("{:<16} {}\n{:<16} {}: {}\n{:<16} {}\n{:<16} {}\n", "scenario", settings.name,
+                                     "status", outcome.interrupted_by != 0 ? "INTERRUPTED" : "FAILED", outcome.message, "simulated", format(ending.reached), "results",
+                                     outcome.out.string());
+  return outcome;
+}
+
 }  // namespace
 
 RunOutcome run_scenario(const RunRequest& request) {
@@ -95,19 +133,31 @@ RunOutcome run_scenario(const RunRequest& request) {
   results.discard("summary.json");
 
   const auto wall_start = WallClock::now();
+  if (request.supervisor != nullptr && !request.supervisor->fork_and_watch(system->kernel())) {
+    const Supervisor::Ending& ending = request.supervisor->ending();
+    if (ending.completed) {
+      outcome.ok = ending.exit_code == 0;
+      outcome.exit_code = ending.exit_code;
+      return outcome;
+    }
+    return after_lost_child(ending, request, settings, results, std::move(outcome), seconds_since(wall_start));
+  }
+  if (request.supervisor != nullptr)
+    request.supervisor->on_abnormal_end([](void* s) { static_cast<System*>(s)->flush_recordings(); }, system.get());
   ProgressPrinter progress(request.progress, settings.stop_time);
   // Runs in slices so that progress can be shown; slices end on macro-step boundaries.
   const Duration macro = settings.system.macro_step;
   const Duration total = settings.stop_time.time_since_epoch();
   // At most a second of simulated time, so that Ctrl-C is answered soon in slow scenarios.
   const Duration slice = std::max(macro, std::min(total / 200, Duration(std::chrono::seconds(1))) / macro * macro);
-  const InterruptWatch interrupts;
+  const InterruptWatch interrupts(request.supervisor == nullptr);
   try {
     system->initialize(&results);
     while (system->kernel().now() < settings.stop_time) {
       if (interrupts.signal() != 0) break;
       const TimePoint next = std::min(settings.stop_time, system->kernel().now() + slice);
       if (system->run_until(next) == Kernel::RunResult::stopped) break;
+      if (request.supervisor != nullptr) request.supervisor->reached(system->kernel().now());
       progress.update(system->kernel().now(), seconds_since(wall_start));
     }
     outcome.ok = interrupts.signal() == 0;
@@ -130,18 +180,7 @@ RunOutcome run_scenario(const RunRequest& request) {
   const double wall = seconds_since(wall_start);
   const TimePoint reached = system->kernel().now();
 
-  nlohmann::json summary;
-  summary["scenario"] = settings.name;
-  summary["scenario_file"] = request.scenario.string();
-  summary["status"] = outcome.ok ? "ok" : outcome.interrupted_by != 0 ? "interrupted" : "failed";
-  if (!outcome.ok) summary["message"] = outcome.message;
-  summary["sim_time_s"] = to_seconds(reached);
-  summary["stop_time_s"] = to_seconds(settings.stop_time);
-  summary["macro_step_s"] = to_seconds(macro);
-  summary["coupling"] = settings.system.coupling == Coupling::jacobi ? "jacobi" : "gauss-seidel";
-  summary["seed"] = settings.system.seed;
-  summary["wall_time_s"] = wall;
-  summary["realtime_factor"] = wall > 0 ? to_seconds(reached) / wall : 0.0;
+  nlohmann::json summary = summary_head(request, settings, outcome, reached, wall);
   summary["events"] = system->kernel().events_dispatched();
   summary["trace_hash"] = system->kernel().trace().hex();
   system->report(summary);

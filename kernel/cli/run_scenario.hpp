@@ -4,10 +4,13 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace vecusim::cli {
+
+class Supervisor;
 
 enum class Progress { none, lines, bar };
 
@@ -16,6 +19,9 @@ struct RunRequest {
   std::filesystem::path out;             ///< empty: results/<scenario name>/
   std::vector<std::string> overrides;    ///< --set KEY.PATH=VALUE
   Progress progress = Progress::none;
+  /// When set, the run happens in a child process that `supervisor` watches (see
+  /// supervisor.hpp); the scenario is built before, in this process.
+  Supervisor* supervisor = nullptr;
 };
 
 struct RunOutcome {
@@ -25,6 +31,10 @@ struct RunOutcome {
   std::string message;       ///< why it failed
   int interrupted_by = 0;    ///< SIGINT or SIGTERM when that ended the run (status "interrupted")
   std::string summary_text;  ///< the table `vecusim run` prints at the end
+  /// Supervised, in the watching process: the status to exit with. When the child
+  /// completed, it has written and printed everything itself (summary_text is empty);
+  /// otherwise this process wrote summary.json ("failed") from what the child reported.
+  std::optional<int> exit_code;
 };
 
 /// Input errors (scenario, plug-ins) are thrown as vecusim::Error before anything is

@@ -32,6 +32,7 @@ Kernel::RunResult Kernel::run_until(TimePoint limit) {
   while (queue_.pop_until(limit, event)) {
     now_ = event.time;
     phase_ = event.phase;
+    current_owner_ = event.owner;
     ++dispatched_;
     try {
       event.callback();

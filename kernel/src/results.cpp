@@ -93,6 +93,11 @@ void ResultFiles::write_now(std::string_view name, std::string_view content) {
   written_.emplace_back(name);
 }
 
+void ResultFiles::flush() noexcept {
+  for (File& f : files_)
+    if (f.stream) f.stream->flush();
+}
+
 void ResultFiles::commit() {
   // The first file that fails is named with its reason; it and every file not yet
   // committed are removed (the destructor removes the rest).
@@ -113,6 +118,42 @@ void ResultFiles::commit() {
     }
     std::filesystem::rename(f.temp, dir_ / f.name, ec);
     if (ec) throw Error(errc::io_failed, fmt::format("cannot rename '{}': {}", f.temp.string(), ec.message()));
+  }
+}
+
+namespace {
+
+// The size of `file` up to and with its last line end, read backwards in blocks.
+std::uintmax_t complete_lines_size(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::error_code ec;
+  std::uintmax_t end = std::filesystem::file_size(file, ec);
+  if (ec) return 0;
+  std::string block;
+  while (end > 0) {
+    const std::uintmax_t from = end > 65536 ? end - 65536 : 0;
+    block.resize(static_cast<std::size_t>(end - from));
+    in.seekg(static_cast<std::streamoff>(from));
+    if (!in.read(block.data(), static_cast<std::streamsize>(block.size()))) return 0;
+    if (const auto at = block.rfind('\n'); at != std::string::npos) return from + at + 1;
+    end = from;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void ResultFiles::adopt_partials(std::span<const std::string_view> names) {
+  for (std::string_view name : names) {
+    const auto temp = dir_ / fmt::format(".{}.partial", name);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(temp, ec)) continue;
+    // A text file may end in the middle of a line where the writer's buffer ended.
+    if (name.ends_with(".csv") || name.ends_with(".log") || name.ends_with(".asc"))
+      std::filesystem::resize_file(temp, complete_lines_size(temp), ec);
+    std::filesystem::rename(temp, dir_ / name, ec);
+    if (ec) throw Error(errc::io_failed, fmt::format("cannot rename '{}': {}", temp.string(), ec.message()));
+    written_.emplace_back(name);
   }
 }
 

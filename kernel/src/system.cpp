@@ -127,6 +127,14 @@ std::vector<std::string> System::step_sequence() const {
   return names;
 }
 
+void System::flush_recordings() noexcept {
+  try {
+    if (recorder_) recorder_->flush();
+    if (results_) results_->flush();
+  } catch (...) {
+  }
+}
+
 void System::initialize(ResultFiles* results) {
   if (!configured_) configure();
   if (initialized_) return;

@@ -1,6 +1,7 @@
 // Runs the vecusim executable as a user would and captures what it prints.
 #pragma once
 
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -9,8 +10,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "../support/process_dirs.hpp"
+
+extern char** environ;
 
 namespace vecusim::test {
 
@@ -43,5 +47,23 @@ inline std::string read_file(const std::filesystem::path& p) {
 }
 
 inline std::filesystem::path fresh_dir(const std::string& name) { return fresh_test_dir("vecusim-test", name); }
+
+/// Starts vecusim with `args` (no shell, output to this process's) and returns its
+/// process id, or -1; for tests that send it signals.
+inline pid_t spawn_vecusim(std::vector<std::string> args) {
+  std::string exe = vecusim_exe();
+  std::vector<char*> argv{exe.data()};
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  return posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) == 0 ? pid : -1;
+}
+
+/// Its exit status, or 1000 + the signal that ended it.
+inline int wait_for(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
+}
 
 }  // namespace vecusim::test

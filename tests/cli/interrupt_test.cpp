@@ -1,11 +1,7 @@
 // How a run ends when it is asked to stop or nobody reads its output: Ctrl-C and SIGTERM
 // end it cleanly with its results so far, a closed pipe never stops it, a full stdout is
 // said, and a run that records nothing writes no signals.csv.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <thread>
@@ -16,8 +12,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_process.hpp"
-
-extern char** environ;
 
 namespace vecusim::test {
 namespace {
@@ -59,21 +53,14 @@ bool has_partial_files(const std::filesystem::path& dir) {
 // Starts `vecusim run` on `scenario`, waits until its signals are being written, sends
 // `signal` and returns the exit status.
 int run_and_signal(const std::filesystem::path& scenario, const std::filesystem::path& out, int signal) {
-  const std::string exe = vecusim_exe();
-  std::vector<std::string> args = {exe, "run", scenario.string(), "--out", out.string(), "-q"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  const pid_t pid = spawn_vecusim({"run", scenario.string(), "--out", out.string(), "-q"});
+  if (pid < 0) return -1;
   // Running: its CSV is being written (as a partial file).
   const auto partial = out / ".signals.csv.partial";
   for (int i = 0; i < 600 && !(std::filesystem::exists(partial) && std::filesystem::file_size(partial) > 100000); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   kill(pid, signal);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
+  return wait_for(pid);
 }
 
 void expect_interrupted_cleanly(const std::filesystem::path& out, const std::string& signal_name) {

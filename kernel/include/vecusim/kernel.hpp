@@ -95,6 +95,9 @@ class Kernel {
   }
 
   std::uint64_t events_dispatched() const noexcept { return dispatched_; }
+  /// The owner of the event being dispatched (the last one, between runs): what a crash
+  /// report names as running (owner_name()).
+  OwnerId current_owner() const noexcept { return OwnerId{current_owner_}; }
   std::size_t pending_events() const noexcept { return queue_.size(); }
 
   RandomStream& random(std::string_view stream) { return random_.stream(stream); }
@@ -114,6 +117,7 @@ class Kernel {
   TimePoint limit_ = not_running;
   static constexpr TimePoint not_running{Duration{-1}};
   std::uint64_t dispatched_ = 0;
+  std::uint32_t current_owner_ = 0;
   std::vector<std::string> owners_;
   RandomStreams random_;
   TraceHash trace_;

@@ -34,6 +34,9 @@ class ResultFiles {
   /// summary.json that are written last.
   void write_now(std::string_view name, std::string_view content);
 
+  /// Hands what the open files buffer to the operating system (for a process that is about
+  /// to end without commit()); never throws.
+  void flush() noexcept;
   /// Closes every open file and gives it its final name; throws io_failed on a write error.
   void commit();
 
@@ -42,6 +45,10 @@ class ResultFiles {
   /// beside a run that has not ended.
   void discard(std::string_view name);
 
+  /// Gives each of `names` whose temporary file another process left (a run that ended
+  /// without commit(), see `vecusim run`'s supervision) its final name, text files cut
+  /// after their last complete line; they count as written here.
+  void adopt_partials(std::span<const std::string_view> names);
   /// Removes those of `names` that were neither opened nor written here: the files of an
   /// earlier run in the same folder that this run does not make, which a report or a
   /// comparison would otherwise take for this run's. Other files in the folder stay.

@@ -78,6 +78,10 @@ class System {
   void initialize(ResultFiles* results = nullptr);
   /// Runs to `stop`; see Kernel::run_until.
   Kernel::RunResult run_until(TimePoint stop);
+  /// For a process about to end abnormally (a plug-in crashed it): the recorded signals
+  /// still buffered go to their file, so that the run's signals so far are on disk.
+  /// Best effort; never throws.
+  void flush_recordings() noexcept;
   /// Stage 5, once; never throws. A component that fails there says so through
   /// ComponentContext::fail_at_finish(); finish_failure() then holds its message.
   void finish() noexcept;
