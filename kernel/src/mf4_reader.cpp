@@ -277,6 +277,9 @@ TimePoint master_time(const Channel& c, std::uint64_t raw) {
 }  // namespace
 
 SignalTable read_signals(const std::filesystem::path& file) {
+  std::error_code folder_error;
+  if (std::filesystem::is_directory(file, folder_error))
+    throw Error(errc::bad_input_file, fmt::format("error: '{}' is a folder, not a file", file.string()));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(errc::bad_input_file, fmt::format("error: cannot read '{}'", file.string()));
   const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

@@ -159,7 +159,12 @@ void apply_override(toml::table& root, const std::string& text) {
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     toml::node* child = table->get(parts[i]);
     if (child == nullptr) {
-      table->insert(parts[i], toml::table{});
+      // The new table's key names the --set it came from, for a message about it.
+      toml::source_region where;
+      where.begin = {1, 1};
+      where.end = {1, 1};
+      where.path = std::make_shared<const std::string>(origin);
+      table->insert(toml::key(parts[i], std::move(where)), toml::table{});
       child = table->get(parts[i]);
     }
     if (auto t = child->as_table()) {

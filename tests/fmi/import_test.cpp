@@ -196,6 +196,32 @@ TEST(FmuPlant, AnArchiveThatUnpacksToMoreThanTheLimitIsRefusedBeforeItIsWritten)
             (dir / "s.toml").string() + ":16:20: error: [[plant]] 'integ': 'unpack_limit_mib' must be positive (MiB)");
 }
 
+// A file "f" and a file "f/g" cannot both be unpacked, in either order: the message names
+// both entries instead of the file system's bare "Not a directory".
+TEST(FmuPlant, AnEntryThatIsBothAFileAndAFolderIsNamed) {
+  const auto dir = fresh_dir("tiny_file_and_folder");
+  for (const bool file_first : {true, false}) {
+    const auto fmu = dir / (file_first ? "file_first.fmu" : "folder_first.fmu");
+    {
+      fmi::ZipWriter zip(fmu);
+      zip.add_text("modelDescription.xml", read_file(source_dir / "tests/fmi/tiny/modelDescription.xml"));
+      if (file_first) zip.add_text("resources/f", "x");
+      zip.add_text("resources/f/g", "y");
+      if (!file_first) zip.add_text("resources/f", "x");
+      zip.commit();
+    }
+    const auto r = vecusim("fmu info " + fmu.string());
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    const std::string expected =
+        file_first ? "entry 'resources/f/g' cannot be unpacked: its folder 'resources/f' cannot be made (Not a "
+                     "directory; is there an entry of that name?)"
+                   : "entry 'resources/f' is a file, and a folder of that name is in the archive";
+    EXPECT_NE(r.out.find(fmt::format("FMU '{}': cannot be unpacked: '{}': {}", fmu.string(), fmu.string(), expected)),
+              std::string::npos)
+        << r.out;
+  }
+}
+
 TEST(FmuPlant, InfoCommandShowsTheDescription) {
   const auto r = vecusim("fmu info " + (test_fmus / "tiny.fmu").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;

@@ -151,6 +151,8 @@ TEST(ScenarioErrors, OverridesAreCheckedTheSameWay) {
   EXPECT_EQ(build_error(chain, {"nonsense"}), "--set nonsense: error: expected KEY.PATH=VALUE");
   EXPECT_EQ(build_error(chain, {"plant.g.params.k=\"two\""}),
             "--set plant.g.params.k=\"two\": error: [[plant]] 'g'.params: 'k' must be a number, not a string");
+  // A table the override makes up is named by the override too.
+  EXPECT_EQ(build_error(chain, {"nosuch.key=1"}), "--set nosuch.key=1: error: scenario: unknown key 'nosuch'");
 }
 
 TEST(ScenarioOverrides, ReplaceValuesByNameOrIndex) {
@@ -305,6 +307,23 @@ TEST_F(ScenarioFiles, AFileIncludedTwiceIsReadOnce) {
   ASSERT_NE(s.table().get_as<toml::array>("connect"), nullptr);
   EXPECT_EQ(s.table().get_as<toml::array>("connect")->size(), 1u);
   EXPECT_EQ(s.files().size(), static_cast<std::size_t>(levels + 1));
+}
+
+TEST(BasicModels, ACounterThatWouldOverflowFailsTheRun) {
+  ScenarioBuilder builder;
+  register_basic_models(builder.models());
+  auto system = builder.build(Scenario::parse(
+      "[simulation]\nstop_time = \"10ms\"\n\n[[plant]]\nname = \"c\"\nmodel = \"counter\"\n"
+      "params = { start = 9223372036854775806 }\n",
+      "c.toml"));
+  system->initialize();
+  try {
+    system->run_until(TimePoint(std::chrono::milliseconds(10)));
+    ADD_FAILURE() << "the counter went past INT64_MAX";
+  } catch (const Error& e) {
+    // n starts at 2^63 - 2 and steps at 0 ms (to 2^63 - 1) and at 1 ms, which would overflow.
+    EXPECT_EQ(std::string(e.what()), "component 'c' at t=1ms: n = 9223372036854775807 + 1 overflows a 64-bit integer");
+  }
 }
 
 }  // namespace

@@ -168,5 +168,33 @@ TEST(Compare, ARunWithoutSignalsIsAnErrorThatNamesItsFolder) {
   }
 }
 
+TEST(Compare, ADamagedSummaryIsSaidNotIgnored) {
+  const auto a = test::fresh_dir("cmp-damaged-a"), b = test::fresh_dir("cmp-damaged-b");
+  test::write(a / "signals.csv", "time_s,x\n0,1\n");
+  test::write(b / "signals.csv", "time_s,x\n0,2\n");
+  test::write(b / "summary.json", "{\"macro_step_s\": 0.0");
+  try {
+    compare_runs(a, b);
+    ADD_FAILURE() << "a damaged summary.json was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), errc::bad_input_file);
+    EXPECT_EQ(std::string(e.what()).rfind((b / "summary.json").string() + ": error: not valid JSON (", 0), 0u) << e.what();
+  }
+}
+
+TEST(Compare, AFolderWhereTheSignalsFileShouldBeIsNamed) {
+  const auto a = test::fresh_dir("cmp-folder-a");
+  std::filesystem::create_directories(a / "signals.mf4");
+  try {
+    compare_runs(a, a);
+    ADD_FAILURE() << "a folder was read as signals.mf4";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), fmt::format("error: '{}' is a folder, not a file", (a / "signals.mf4").string()));
+  }
+  std::filesystem::remove(a / "signals.mf4");
+  std::filesystem::create_directories(a / "signals.csv");
+  EXPECT_THROW(compare_runs(a, a), Error);
+}
+
 }  // namespace
 }  // namespace vecusim::report

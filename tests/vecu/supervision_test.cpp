@@ -50,6 +50,7 @@ TEST_P(Supervision, EndsAsAFailedRunThatSaysWhatHappenedWhereAndWhen) {
   EXPECT_EQ(summary["status"], "failed");
   const std::string message = summary["message"];
   EXPECT_EQ(message.substr(0, c.message.size()), c.message) << message;
+  EXPECT_NE(message.find("while 'ecu' was running at t=5ms"), std::string::npos) << message;
   EXPECT_NE(r.out.find(message), std::string::npos) << r.out;  // also on the console
   EXPECT_EQ(summary["sim_time_s"], 0.005);
   // The signals recorded up to the moment: a row at t shows what was visible at t, so the
@@ -66,7 +67,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Case{1, "the simulation process died of SIGSEGV (Segmentation fault) while 'ecu' was running at t=5ms"},
         Case{2, "the simulation process died of SIGABRT (Aborted) while 'ecu' was running at t=5ms"},
-        Case{3, "the simulation process was ended by exit(0) while 'ecu' was running at t=5ms, before the run was over"},
+        // exit(0): LeakSanitizer, where it runs, changes the status at exit; the rest is the same.
+        Case{3, "the simulation process was ended by exit("},
         Case{5, "stopped after --max-wall-time 2s while 'ecu' was running at t=5ms"},
         Case{6, "the simulation process died of SIGSEGV (Segmentation fault) while 'ecu' was running at t=5ms"}),
     [](const ::testing::TestParamInfo<Case>& param_info) { return "action" + std::to_string(param_info.param.action); });

@@ -192,7 +192,7 @@ void extract_zip(const std::filesystem::path& archive, const std::filesystem::pa
       if (ec)
         refuse(name, fmt::format("cannot be unpacked: its folder '{}' cannot be made ({}; is there an entry of "
                                  "that name?)",
-                                 std::filesystem::relative(folder, dir).string(), ec.message()));
+                                 folder.lexically_relative(dir).string(), ec.message()));
     };
     if (is_dir) {
       make_folder(target);

@@ -23,12 +23,15 @@ struct Run {
 
 Run load_run(const std::filesystem::path& dir) {
   Run run{read_run_signals(dir), 0};
-  std::ifstream summary(dir / "summary.json");
+  // A run without a summary (one that was stopped) still compares; a damaged one is said.
+  const auto file = dir / "summary.json";
+  std::ifstream summary(file);
   if (summary) {
     try {
       run.macro_step_s = nlohmann::json::parse(summary).value("macro_step_s", 0.0);
-    } catch (const nlohmann::json::exception&) {
-      // A summary that does not parse only loses the macro step; the signals still compare.
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(errc::bad_input_file, fmt::format("{}: error: not valid JSON ({}); is the run folder damaged?",
+                                                    file.string(), e.what()));
     }
   }
   return run;

@@ -127,6 +127,9 @@ bool split_plain(std::string_view content, Collector& c) {
 }  // namespace
 
 CsvTable read_csv(const std::filesystem::path& file) {
+  std::error_code folder_error;
+  if (std::filesystem::is_directory(file, folder_error))
+    throw Error(errc::bad_input_file, fmt::format("error: '{}' is a folder, not a file", file.string()));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(errc::bad_input_file, fmt::format("error: cannot read '{}'", file.string()));
   CsvTable table;

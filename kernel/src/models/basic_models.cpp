@@ -126,7 +126,12 @@ class Counter final : public Component {
     n_ = ctx.output<std::int64_t>("n", start_);
     ctx.set_stepped();
   }
-  void step(TimePoint, Duration) override { n_.write(n_.value() + increment_); }
+  void step(TimePoint, Duration) override {
+    std::int64_t next = 0;
+    if (__builtin_add_overflow(n_.value(), increment_, &next))
+      throw std::runtime_error(fmt::format("n = {} + {} overflows a 64-bit integer", n_.value(), increment_));
+    n_.write(next);
+  }
 
  private:
   std::int64_t start_, increment_;

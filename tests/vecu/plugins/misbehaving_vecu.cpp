@@ -1,7 +1,8 @@
 // Test plug-in: a runnable that, once the simulated time reaches act_at_ns, does to its
-// process what real application code sometimes does: action 1 a null pointer write
-// (SIGSEGV), 2 abort(), 3 exit(0), 4 _Exit(7), 5 an endless loop, 6 unbounded recursion
-// (a stack overflow). Until then it counts its runs.
+// process what real application code sometimes does: action 1 a write to read-only memory
+// (SIGSEGV; not a null pointer, which the undefined-behaviour sanitizer would catch first),
+// 2 abort(), 3 exit(0), 4 _Exit(7), 5 an endless loop, 6 unbounded recursion (a stack
+// overflow). Until then it counts its runs.
 #include <cstdlib>
 
 #include <vecu/vecu.hpp>
@@ -11,6 +12,7 @@ using namespace std::chrono_literals;
 namespace {
 
 volatile int sink = 0;
+const int read_only = 0;  // in a read-only segment
 volatile int depth_limit = 1 << 30;  // never reached: the stack ends long before
 
 // Deep enough to overflow any stack; the volatile array keeps the frames from being merged.
@@ -32,7 +34,7 @@ class MisbehavingVecu final : public vecu::Application {
     runs_.write(runs_.value() + 1);
     if (now() < vecu::Duration{act_at_ns_.value()}) return;
     switch (action_.value()) {
-      case 1: *static_cast<volatile int*>(nullptr) = 1; break;
+      case 1: *const_cast<volatile int*>(&read_only) = 1; break;
       case 2: std::abort();
       case 3: std::exit(0);
       case 4: std::_Exit(7);
