@@ -22,6 +22,9 @@ std::string_view to_string(AttributeScope scope) noexcept {
     case AttributeScope::message: return "BO_";
     case AttributeScope::signal: return "SG_";
     case AttributeScope::environment_variable: return "EV_";
+    case AttributeScope::node_message: return "BU_BO_REL_";
+    case AttributeScope::node_signal: return "BU_SG_REL_";
+    case AttributeScope::node_environment_variable: return "BU_EV_REL_";
   }
   return "?";
 }

@@ -212,7 +212,9 @@ Encoded encode_integer(const Message& m, const Signal& s, const Value& v, RangeP
   const bool fits = raw >= bits_lo && raw <= bits_hi;
   bool in_range = fits;
   if (fits && s.plan.check_range) {
-    const bool labelled = raw >= INT64_MIN && raw <= INT64_MAX && s.describe(static_cast<std::int64_t>(raw));
+    // `fits` holds raw to the signal's bits, at most 64: its two's complement pattern is how
+    // VAL_ keeps labels (an unsigned 64-bit raw value above 2^63 - 1 as a negative one).
+    const bool labelled = s.describe(static_cast<std::int64_t>(static_cast<std::uint64_t>(raw)));
     const double tolerance = 1e-6 * std::fabs(s.factor);
     in_range = labelled || (physical >= s.minimum - tolerance && physical <= s.maximum + tolerance);
   }

@@ -121,6 +121,12 @@ class FirstPairs {
   std::vector<SignalPair> kept_;
 };
 
+// Labels with the same raw value keep their file order.
+void sort_by_raw_value(std::vector<ValueDescription>& values) {
+  std::stable_sort(values.begin(), values.end(),
+                   [](const ValueDescription& a, const ValueDescription& b) { return a.raw < b.raw; });
+}
+
 bool disjoint(const std::vector<MultiplexRange>& a, const std::vector<MultiplexRange>& b) {
   for (const MultiplexRange& x : a)
     for (const MultiplexRange& y : b)
@@ -208,8 +214,7 @@ class Resolver {
     s.plan.identity_scaling = s.factor == 1.0 && s.offset == 0.0;
     s.plan.integral_scaling = is_whole(s.factor) && is_whole(s.offset) && s.factor != 0.0;
     range(s);
-    std::stable_sort(s.value_descriptions.begin(), s.value_descriptions.end(),
-                     [](const ValueDescription& a, const ValueDescription& b) { return a.raw < b.raw; });
+    sort_by_raw_value(s.value_descriptions);
     if (const auto start = db_.attribute(s, "GenSigStartValue")) s.plan.start_raw = as_number(*start);
   }
 
@@ -432,6 +437,7 @@ void Database::resolve() {
       r.warn(m.location, fmt::format("a second message is named '{}'; look-ups by name find the first", m.name));
   }
   for (Message& m : c_.messages) r.message(m);
+  for (EnvironmentVariable& v : c_.environment_variables) sort_by_raw_value(v.value_descriptions);
   r.finish();
 }
 
@@ -454,6 +460,12 @@ const Node* Database::find_node(std::string_view node_name) const noexcept {
 const ValueTable* Database::find_value_table(std::string_view table_name) const noexcept {
   for (const ValueTable& t : c_.value_tables)
     if (t.name == table_name) return &t;
+  return nullptr;
+}
+
+const EnvironmentVariable* Database::find_environment_variable(std::string_view variable_name) const noexcept {
+  for (const EnvironmentVariable& v : c_.environment_variables)
+    if (v.name == variable_name) return &v;
   return nullptr;
 }
 
@@ -497,6 +509,34 @@ std::optional<AttributeValue> Database::attribute(const Message& message, std::s
 }
 std::optional<AttributeValue> Database::attribute(const Signal& signal, std::string_view name) const {
   return lookup(signal.attributes, name, AttributeScope::signal);
+}
+
+std::optional<AttributeValue> Database::attribute(const EnvironmentVariable& variable, std::string_view name) const {
+  return lookup(variable.attributes, name, AttributeScope::environment_variable);
+}
+
+std::optional<AttributeValue> Database::relation_lookup(std::string_view name, AttributeScope relation,
+                                                        const Node& node, std::uint32_t message_id,
+                                                        std::string_view object) const {
+  for (const RelationAttribute& a : c_.relation_attributes)
+    if (a.relation == relation && a.name == name && a.node == node.name && a.message_id == message_id &&
+        a.object == object)
+      return a.value;
+  if (const AttributeDefinition* d = attribute_definition(name, relation)) return d->default_value;
+  return std::nullopt;
+}
+
+std::optional<AttributeValue> Database::relation_attribute(std::string_view name, const Node& node,
+                                                           const Message& message) const {
+  return relation_lookup(name, AttributeScope::node_message, node, message.dbc_id(), {});
+}
+std::optional<AttributeValue> Database::relation_attribute(std::string_view name, const Node& node,
+                                                           const Message& message, const Signal& signal) const {
+  return relation_lookup(name, AttributeScope::node_signal, node, message.dbc_id(), signal.name);
+}
+std::optional<AttributeValue> Database::relation_attribute(std::string_view name, const Node& node,
+                                                           const EnvironmentVariable& variable) const {
+  return relation_lookup(name, AttributeScope::node_environment_variable, node, 0, variable.name);
 }
 
 std::string Database::bus_type() const {

@@ -1,7 +1,8 @@
 // The DBC statement parser: reads statements in any order (real files interleave sections,
-// and generated ones concatenate whole files), keeps references to messages and signals
-// (CM_, BA_, VAL_, SIG_VALTYPE_, SG_MUL_VAL_, BO_TX_BU_) until the whole file is read, then
-// applies them and hands the content to Database, which checks and resolves it.
+// and generated ones concatenate whole files), keeps references to messages, signals,
+// nodes and environment variables (CM_, BA_, BA_REL_, VAL_, SIG_VALTYPE_, SG_MUL_VAL_,
+// BO_TX_BU_, SIG_GROUP_, ENVVAR_DATA_) until the whole file is read, then applies them and
+// hands the content to Database, which checks and resolves it.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -28,21 +29,54 @@ using detail::Scanner;
 constexpr std::string_view no_node = "Vector__XXX";
 constexpr std::string_view independent_signals_message = "VECTOR__INDEPENDENT_SIG_MSG";
 
-// Statements this parser reads past: their content is not part of the model.
-constexpr std::string_view skipped_keywords[] = {
-    "NS_DESC_",    "CAT_DEF_",      "CAT_",          "FILTER",           "EV_DATA_",
-    "ENVVAR_DATA_", "SGTYPE_",      "SGTYPE_VAL_",   "BA_DEF_SGTYPE_",   "BA_SGTYPE_",
-    "SIG_TYPE_REF_", "SIGTYPE_VALTYPE_", "BA_DEF_REL_", "BA_REL_",        "BA_DEF_DEF_REL_",
-    "BU_SG_REL_",  "BU_EV_REL_",    "BU_BO_REL_"};
+// Statements this parser reads past, with what they hold: the model has no place for it.
+// Each kind is warned of once (see Parser::warn_of_skipped_statements).
+struct SkippedStatement {
+  std::string_view keyword;
+  std::string_view content;
+};
+constexpr SkippedStatement skipped_statements[] = {
+    {"NS_DESC_", "descriptions of new symbols"},
+    {"CAT_DEF_", "categories"},
+    {"CAT_", "categories"},
+    {"FILTER", "filters"},
+    {"EV_DATA_", "environment variable data"},
+    {"SGTYPE_", "signal types"},
+    {"SGTYPE_VAL_", "signal types"},
+    {"BA_DEF_SGTYPE_", "signal types"},
+    {"BA_SGTYPE_", "signal types"},
+    {"SIG_TYPE_REF_", "signal types"},
+    {"SIGTYPE_VALTYPE_", "signal types"},
+    // Relation kinds belong inside BA_DEF_REL_ and BA_REL_; alone they say nothing.
+    {"BU_SG_REL_", "a relation kind outside BA_DEF_REL_ and BA_REL_"},
+    {"BU_EV_REL_", "a relation kind outside BA_DEF_REL_ and BA_REL_"},
+    {"BU_BO_REL_", "a relation kind outside BA_DEF_REL_ and BA_REL_"}};
 
 constexpr std::string_view modelled_keywords[] = {
-    "VERSION", "NS_",    "BS_",          "BU_",         "BO_",    "SG_",        "BO_TX_BU_",
-    "CM_",     "BA_DEF_", "BA_DEF_DEF_", "BA_",         "VAL_",   "VAL_TABLE_", "SIG_VALTYPE_",
-    "SG_MUL_VAL_", "SIG_GROUP_", "EV_"};
+    "VERSION",     "NS_",        "BS_",          "BU_",         "BO_",          "SG_",
+    "BO_TX_BU_",   "CM_",        "BA_DEF_",      "BA_DEF_DEF_", "BA_",          "VAL_",
+    "VAL_TABLE_",  "SIG_VALTYPE_", "SG_MUL_VAL_", "SIG_GROUP_", "EV_",          "ENVVAR_DATA_",
+    "BA_DEF_REL_", "BA_DEF_DEF_REL_", "BA_REL_"};
+
+const SkippedStatement* skipped_statement(std::string_view word) {
+  for (const SkippedStatement& k : skipped_statements)
+    if (k.keyword == word) return &k;
+  return nullptr;
+}
 
 bool is_keyword(std::string_view word) {
   return std::find(std::begin(modelled_keywords), std::end(modelled_keywords), word) != std::end(modelled_keywords) ||
-         std::find(std::begin(skipped_keywords), std::end(skipped_keywords), word) != std::end(skipped_keywords);
+         skipped_statement(word) != nullptr;
+}
+
+// A whole number as a 64-bit integer, the nearest end of its range when it is beyond it;
+// nothing when it is not whole.
+std::optional<std::int64_t> saturated_integer(double v) {
+  if (std::isnan(v) || std::nearbyint(v) != v) return std::nullopt;
+  constexpr double two_to_63 = 9223372036854775808.0;
+  if (v >= two_to_63) return INT64_MAX;
+  if (v <= -two_to_63) return INT64_MIN;
+  return static_cast<std::int64_t>(v);
 }
 
 /// An attribute value before its definition is known: a number (with its text) or a string.
@@ -74,6 +108,18 @@ struct PendingAttribute {
 struct PendingDefault {
   std::string name;
   ParsedValue value;
+  bool relation = false;  // BA_DEF_DEF_REL_
+};
+struct PendingRelation {
+  AttributeScope relation = AttributeScope::node_signal;
+  std::string node;
+  Reference target;  // the message, signal or environment variable
+  std::string name;
+  ParsedValue value;
+};
+struct PendingDataSize {
+  Reference target;
+  std::uint32_t size = 0;
 };
 struct PendingValues {
   Reference target;
@@ -112,6 +158,7 @@ class Parser {
         s_.fail_expected("a DBC keyword (VERSION, BU_, BO_, SG_, CM_, BA_DEF_, BA_, VAL_, ...)");
       statement(keyword, where);
     }
+    warn_of_skipped_statements();
     apply_references();
     c_.source_name = source_;
     return std::move(c_);
@@ -125,7 +172,7 @@ class Parser {
     if (kw == "VAL_") return value_descriptions(where);
     if (kw == "BO_") return message(where);
     if (kw == "CM_") return comment(where);
-    if (kw == "VAL_TABLE_") return value_table();
+    if (kw == "VAL_TABLE_") return value_table(where);
     if (kw == "BA_DEF_") return attribute_definition(where);
     if (kw == "BA_DEF_DEF_") return attribute_default();
     if (kw == "BO_TX_BU_") return transmitters(where);
@@ -139,15 +186,12 @@ class Parser {
     }
     if (kw == "NS_") return new_symbols();
     if (kw == "BS_") return bit_timing();
-    if (kw == "EV_") {
-      c_.environment_variables.emplace_back(s_.name("an environment variable name after EV_"));
-      s_.skip_statement();
-      return;
-    }
-    if (std::find(std::begin(skipped_keywords), std::end(skipped_keywords), kw) != std::end(skipped_keywords)) {
-      s_.skip_statement();
-      return;
-    }
+    if (kw == "EV_") return environment_variable(where);
+    if (kw == "ENVVAR_DATA_") return environment_variable_data(where);
+    if (kw == "BA_REL_") return relation_attribute_value(where);
+    if (kw == "BA_DEF_REL_") return relation_attribute_definition(where);
+    if (kw == "BA_DEF_DEF_REL_") return relation_attribute_default();
+    if (const SkippedStatement* skipped = skipped_statement(kw)) return skip(*skipped, where);
     s_.fail_at(where, fmt::format("expected a DBC keyword (VERSION, BU_, BO_, SG_, CM_, BA_DEF_, BA_, VAL_, ...), "
                                   "found '{}'",
                                   kw));
@@ -155,10 +199,76 @@ class Parser {
 
   void end_statement(std::string_view what) { s_.expect(';', fmt::format("';' at the end of {}", what)); }
 
-  // NS_ : followed by the symbol list, one per indented line.
+  // A statement that lacks its ';' ends where the next one starts: at a keyword in column
+  // one, or at the end of the file. Some files have the slip (a CM_ or VAL_ that a tool
+  // did not close); a warning says where.
+  bool at_next_statement() {
+    if (s_.at_end()) return true;
+    return s_.next_at_column_one() && is_keyword(s_.peek_name());
+  }
+
+  void warn_unterminated(std::string_view statement, SourceLocation where) {
+    c_.warnings.push_back(s_.format_warning(where, fmt::format("{} is not terminated with ';'", statement)));
+  }
+
+  // Skips what is left of a statement: to its ';' or, when that is missing, to where the
+  // next statement starts (see at_next_statement), so that a slip costs one statement and
+  // not everything up to the next ';'. False when there was no ';'.
+  bool skip_rest_of_statement() {
+    while (!s_.accept(';')) {
+      if (at_next_statement()) return false;
+      s_.skip_token();
+    }
+    return true;
+  }
+
+  // Reads (the rest of) a statement the codec does not need (EV_, ENVVAR_DATA_, the
+  // relation attributes): when it does not follow the grammar, the error becomes a warning,
+  // "<error>; <skipped> is skipped", and the rest of the statement is skipped, so that the
+  // file is not refused for it. An error at the end of the file (an unclosed string, a
+  // last statement cut short) leaves nothing to resume at, and stays an error.
+  template <typename Read>
+  void read_tolerantly(std::string_view skipped, Read&& read) {
+    try {
+      read();
+    } catch (const detail::SyntaxError& e) {
+      if (s_.at_end()) throw;
+      c_.warnings.push_back(s_.format_warning(e.where(), fmt::format("{}; {} is skipped", e.message(), skipped)));
+      skip_rest_of_statement();
+    }
+  }
+
+  // Statements that are not modelled are skipped to their ';'; one warning per keyword, at
+  // the first one, counts them (a CANdb++ file can have hundreds of SGTYPE_ lines).
+  void skip(const SkippedStatement& kind, SourceLocation where) {
+    if (!skip_rest_of_statement()) warn_unterminated(kind.keyword, where);
+    for (SkippedCount& seen : skipped_)
+      if (seen.kind == &kind) {
+        ++seen.count;
+        return;
+      }
+    skipped_.push_back(SkippedCount{&kind, where, 1});
+  }
+
+  void warn_of_skipped_statements() {
+    for (const SkippedCount& k : skipped_) {
+      const std::string what = fmt::format("{} ({}) is not read", k.kind->keyword, k.kind->content);
+      c_.warnings.push_back(s_.format_warning(
+          k.first, k.count == 1 ? fmt::format("{}; statement skipped", what)
+                                : fmt::format("{}; {} statements skipped, the first here", what, k.count)));
+    }
+  }
+
+  // NS_ : followed by the symbol list, one per line. CANdb++ indents the list; one that is
+  // not indented (cantools reads it) ends at the first name in column one that has more on
+  // its line, a statement. A name followed by ':' ("BS_:") ends the list either way.
   void new_symbols() {
     s_.expect(':', "':' after NS_");
-    while (!s_.at_end() && !s_.next_at_column_one()) s_.name("a symbol name in the NS_ list");
+    while (!s_.at_end()) {
+      const char after = s_.peek_after_name();
+      if (after == ':' || (s_.next_at_column_one() && after != '\n')) return;
+      s_.name("a symbol name in the NS_ list");
+    }
   }
 
   // BS_: [baudrate : btr1 , btr2]
@@ -192,21 +302,27 @@ class Parser {
   }
 
   // VAL_TABLE_ name value "label" ... ;
-  void value_table() {
+  void value_table(SourceLocation where) {
     ValueTable t;
     t.name = std::string(s_.name("a value table name after VAL_TABLE_"));
-    t.values = value_list("VAL_TABLE_");
+    t.values = value_list("VAL_TABLE_", where);
     c_.value_tables.push_back(std::move(t));
   }
 
-  std::vector<ValueDescription> value_list(std::string_view statement) {
+  // Values are 64-bit integers; those above 2^63 - 1 (labels of 64-bit unsigned signals)
+  // are kept as the same 64 bits, the value RawValue::as_signed() gives.
+  std::vector<ValueDescription> value_list(std::string_view statement, SourceLocation where) {
     // What an error would say is expected, formatted once: a list may have many thousand entries.
     const std::string value_expected = fmt::format("a value or ';' in {}", statement);
     const std::string label_expected = fmt::format("a quoted label after the value in {}", statement);
     std::vector<ValueDescription> values;
     while (!s_.accept(';')) {
+      if (!s_.next_is_number() && at_next_statement()) {
+        warn_unterminated(statement, where);
+        break;
+      }
       ValueDescription d;
-      d.raw = s_.integer(value_expected);
+      d.raw = s_.integer_bits(value_expected);
       d.label = s_.quoted(label_expected);
       values.push_back(std::move(d));
     }
@@ -407,12 +523,7 @@ class Parser {
 
   void end_comment(SourceLocation where) {
     if (s_.accept(';')) return;
-    // A missing ';' before the next statement is a slip some files have; accept it there.
-    const std::string_view next = s_.peek_name();
-    if (s_.next_at_column_one() && is_keyword(next)) {
-      c_.warnings.push_back(s_.format_warning(where, "CM_ is not terminated with ';'"));
-      return;
-    }
+    if (at_next_statement()) return warn_unterminated("CM_", where);
     end_statement("the comment");
   }
 
@@ -421,6 +532,13 @@ class Parser {
     if (kw == "BO_") return AttributeScope::message;
     if (kw == "SG_") return AttributeScope::signal;
     if (kw == "EV_") return AttributeScope::environment_variable;
+    return std::nullopt;
+  }
+
+  static std::optional<AttributeScope> relation_scope_of(std::string_view kw) {
+    if (kw == "BU_SG_REL_") return AttributeScope::node_signal;
+    if (kw == "BU_BO_REL_") return AttributeScope::node_message;
+    if (kw == "BU_EV_REL_") return AttributeScope::node_environment_variable;
     return std::nullopt;
   }
 
@@ -435,13 +553,55 @@ class Parser {
       if (!scope) s_.fail_at(at, fmt::format("expected BU_, BO_, SG_, EV_ or a quoted attribute name, found '{}'", kw));
       d.scope = *scope;
     }
+    attribute_definition_body(d);
+  }
+
+  // The relation keyword of BA_DEF_REL_ and BA_REL_, which follows `after`.
+  AttributeScope relation_keyword(std::string_view after) {
+    const SourceLocation at = s_.location();
+    const std::string what = fmt::format("a relation (BU_SG_REL_, BU_BO_REL_, BU_EV_REL_) after {}", after);
+    const std::string_view kw = s_.name(what);
+    const auto scope = relation_scope_of(kw);
+    if (!scope) s_.fail_at(at, fmt::format("expected {}, found '{}'", what, kw));
+    return *scope;
+  }
+
+  // BA_DEF_REL_ BU_SG_REL_|BU_BO_REL_|BU_EV_REL_ "name" type ... ;  (the type as in BA_DEF_)
+  void relation_attribute_definition(SourceLocation where) {
+    read_tolerantly("this BA_DEF_REL_", [&] {
+      AttributeDefinition d;
+      d.location = where;
+      d.scope = relation_keyword("BA_DEF_REL_");
+      attribute_definition_body(d);
+    });
+  }
+
+  // An INT or HEX bound. CANdb++ writes the whole 64-bit range with 15 digits
+  // (-9.22337203685478E+018, 1.84467440737096E+019), just beyond what int64 holds; whole
+  // numbers beyond it are taken as its nearest end.
+  std::int64_t integer_bound(std::string_view what) {
+    const NumberToken t = s_.number(what);
+    if (const auto v = saturated_integer(Scanner::to_double(t))) {
+      if (!t.integral) return *v;
+      // Written as digits: exact, unless beyond int64 (then *v is its nearest end).
+      std::string_view digits = t.text;
+      if (digits.front() == '+') digits.remove_prefix(1);
+      std::int64_t exact = 0;
+      const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), exact);
+      return ec == std::errc() && ptr == digits.data() + digits.size() ? exact : *v;
+    }
+    s_.fail_at(t.where, fmt::format("expected {} (an integer), found '{}'", what, t.text));
+  }
+
+  // "name" and the type of BA_DEF_ and BA_DEF_REL_, up to the ';'.
+  void attribute_definition_body(AttributeDefinition& d) {
     d.name = s_.quoted("the quoted attribute name");
     const SourceLocation type_at = s_.location();
     const std::string_view type = s_.name("an attribute type (INT, HEX, FLOAT, STRING, ENUM)");
     if (type == "INT" || type == "HEX") {
       d.type = type == "INT" ? AttributeType::integer : AttributeType::hex;
-      d.minimum = s_.integer("the minimum");
-      d.maximum = s_.integer("the maximum");
+      d.minimum = integer_bound("the minimum");
+      d.maximum = integer_bound("the maximum");
     } else if (type == "FLOAT") {
       d.type = AttributeType::floating;
       d.minimum = s_.real("the minimum");
@@ -460,7 +620,7 @@ class Parser {
     end_statement("the attribute definition");
     for (AttributeDefinition& old : c_.attribute_definitions)
       if (old.name == d.name && old.scope == d.scope) {
-        c_.warnings.push_back(s_.format_warning(where, fmt::format("attribute '{}' is defined again", d.name)));
+        c_.warnings.push_back(s_.format_warning(d.location, fmt::format("attribute '{}' is defined again", d.name)));
         old = std::move(d);
         return;
       }
@@ -496,6 +656,104 @@ class Parser {
     defaults_.push_back(std::move(p));
   }
 
+  // BA_DEF_DEF_REL_ "name" value ;
+  void relation_attribute_default() {
+    read_tolerantly("this BA_DEF_DEF_REL_", [&] {
+      PendingDefault p;
+      p.relation = true;
+      p.name = s_.quoted("the quoted attribute name after BA_DEF_DEF_REL_");
+      p.value = parsed_value("the default value (a number or a quoted string)");
+      end_statement("the relation attribute default");
+      defaults_.push_back(std::move(p));
+    });
+  }
+
+  // BA_REL_ "name" BU_SG_REL_ node SG_ id signal value ;
+  // BA_REL_ "name" BU_BO_REL_ node id value ;
+  // BA_REL_ "name" BU_EV_REL_ node env_var value ;
+  void relation_attribute_value(SourceLocation where) {
+    read_tolerantly("this BA_REL_", [&] {
+      PendingRelation p;
+      p.name = s_.quoted("the quoted attribute name after BA_REL_");
+      p.relation = relation_keyword("the attribute name");
+      p.node = std::string(s_.name("a node name after the relation"));
+      p.target = related_object(p.relation, where);
+      p.value = parsed_value("the attribute value (a number or a quoted string)");
+      end_statement("the relation attribute value");
+      relations_.push_back(std::move(p));
+    });
+  }
+
+  // What a node is related to in BA_REL_: "SG_ id signal", "id" or an environment variable.
+  Reference related_object(AttributeScope relation, SourceLocation where) {
+    if (relation == AttributeScope::node_message) return message_reference(where, "the node in BA_REL_ ... BU_BO_REL_");
+    if (relation == AttributeScope::node_signal) {
+      const SourceLocation at = s_.location();
+      if (const std::string_view kw = s_.name("SG_ after the node in BA_REL_ ... BU_SG_REL_"); kw != "SG_")
+        s_.fail_at(at, fmt::format("expected SG_ after the node in BA_REL_ ... BU_SG_REL_, found '{}'", kw));
+      return signal_reference(where, "SG_ in BA_REL_");
+    }
+    Reference r;
+    r.kind = ObjectKind::environment_variable;
+    r.where = where;
+    r.object = std::string(s_.name("an environment variable name after the node in BA_REL_ ... BU_EV_REL_"));
+    return r;
+  }
+
+  // EV_ name : type [min|max] "unit" initial id access_type access_node, access_node ;
+  // The name is kept whatever follows; the rest is read tolerantly (see read_tolerantly).
+  void environment_variable(SourceLocation where) {
+    EnvironmentVariable v;
+    v.name = std::string(s_.name("an environment variable name after EV_"));
+    v.location = where;
+    const std::string rest = fmt::format("the rest of EV_ '{}'", v.name);
+    c_.environment_variables.push_back(std::move(v));
+    read_tolerantly(rest, [&] { environment_variable_details(c_.environment_variables.back(), where); });
+  }
+
+  void environment_variable_details(EnvironmentVariable& v, SourceLocation where) {
+    s_.expect(':', "':' after the environment variable name");
+    const SourceLocation type_at = s_.location();
+    const std::uint64_t type = s_.unsigned_integer("the environment variable type (0 integer, 1 float, 2 string)");
+    if (type > 2)
+      s_.fail_at(type_at, fmt::format("expected environment variable type 0 (integer), 1 (float) or 2 (string), "
+                                      "found {}",
+                                      type));
+    v.type = static_cast<EnvironmentVariableType>(type);
+    s_.expect('[', "'[' before minimum and maximum");
+    v.minimum = s_.real("the minimum");
+    s_.expect('|', "'|' between minimum and maximum");
+    v.maximum = s_.real("the maximum");
+    s_.expect(']', "']' after the maximum");
+    v.unit = s_.quoted("the unit as a quoted string");
+    v.initial_value = s_.real("the initial value");
+    v.id = s_.unsigned_integer("the environment variable id");
+    v.access_type = std::string(s_.name("the access type (DUMMY_NODE_VECTOR0 to 3)"));
+    while (!s_.accept(';')) {
+      if (s_.accept(',')) continue;
+      if (at_next_statement()) return warn_unterminated("EV_", where);
+      const std::string_view node = s_.name("an access node or ';'");
+      if (node != no_node) v.access_nodes.emplace_back(node);
+    }
+  }
+
+  // ENVVAR_DATA_ name : size ;   the size in bytes of a data environment variable
+  void environment_variable_data(SourceLocation where) {
+    read_tolerantly("this ENVVAR_DATA_", [&] {
+      PendingDataSize p;
+      p.target.kind = ObjectKind::environment_variable;
+      p.target.where = where;
+      p.target.object = std::string(s_.name("an environment variable name after ENVVAR_DATA_"));
+      s_.expect(':', "':' after the environment variable name");
+      const SourceLocation at = s_.location();
+      const std::uint64_t size = s_.unsigned_integer("the data size in bytes");
+      if (size > UINT32_MAX) s_.fail_at(at, fmt::format("data size {} does not fit in 32 bits", size));
+      p.size = static_cast<std::uint32_t>(size);
+      end_statement("ENVVAR_DATA_");
+      data_sizes_.push_back(std::move(p));
+    });
+  }
+
   // BA_ "name" [BU_ node | BO_ id | SG_ id signal | EV_ name] value ;
   void attribute_value() {
     PendingAttribute p;
@@ -517,7 +775,7 @@ class Parser {
           p.target.kind = ObjectKind::environment_variable;
           p.target.object = std::string(s_.name("an environment variable name"));
           break;
-        case AttributeScope::network: break;
+        default: break;  // the network; scope_of() gives no relation
       }
     }
     p.value = parsed_value("the attribute value (a number or a quoted string)");
@@ -527,14 +785,15 @@ class Parser {
 
   // VAL_ id signal value "label" ... ;   or   VAL_ env_var value "label" ... ;
   void value_descriptions(SourceLocation where) {
-    if (!s_.next_is_number()) {
-      s_.name("a message id or an environment variable name after VAL_");
-      value_list("VAL_");  // environment variable labels are not kept
-      return;
-    }
     PendingValues p;
-    p.target = signal_reference(where, "VAL_");
-    p.values = value_list("VAL_");
+    if (s_.next_is_number()) {
+      p.target = signal_reference(where, "VAL_");
+    } else {
+      p.target.kind = ObjectKind::environment_variable;
+      p.target.where = where;
+      p.target.object = std::string(s_.name("a message id or an environment variable name after VAL_"));
+    }
+    p.values = value_list("VAL_", where);
     values_.push_back(std::move(p));
   }
 
@@ -619,11 +878,15 @@ class Parser {
     return *names;
   }
 
-  std::vector<AttributeDefinition*> definitions_named(std::string_view name) {
-    std::vector<AttributeDefinition*> out;
+  // The definitions a default is for: BA_DEF_DEF_ sets those of BA_DEF_, BA_DEF_DEF_REL_
+  // those of BA_DEF_REL_; a default with none of its own kind (written with the other
+  // keyword) sets the others.
+  std::vector<AttributeDefinition*> definitions_for_default(const PendingDefault& p) {
+    std::vector<AttributeDefinition*> own;
+    std::vector<AttributeDefinition*> other;
     for (AttributeDefinition& d : c_.attribute_definitions)
-      if (d.name == name) out.push_back(&d);
-    return out;
+      if (d.name == p.name) (is_relation(d.scope) == p.relation ? own : other).push_back(&d);
+    return own.empty() ? other : own;
   }
 
   const AttributeDefinition* definition_for(std::string_view name, AttributeScope scope) const {
@@ -647,8 +910,9 @@ class Parser {
       case AttributeType::integer:
       case AttributeType::hex: {
         if (const auto* i = std::get_if<std::int64_t>(&v.value)) return *i;
-        if (const auto* x = std::get_if<double>(&v.value); x && std::nearbyint(*x) == *x && std::fabs(*x) < 9.2e18)
-          return static_cast<std::int64_t>(*x);
+        // Whole numbers beyond 64 bits become the nearest end, as bounds do (integer_bound).
+        if (const auto* x = std::get_if<double>(&v.value))
+          if (const auto whole = saturated_integer(*x)) return *whole;
         s_.fail_at(v.where, fmt::format("attribute '{}' is {}: expected an integer, found {}", name, to_string(d->type),
                                         text ? fmt::format("\"{}\"", *text) : v.text));
       }
@@ -704,14 +968,30 @@ class Parser {
         Signal* s = signal_of(r, what).first;
         return s ? &s->attributes : nullptr;
       }
-      case ObjectKind::environment_variable: return nullptr;  // not modelled
+      case ObjectKind::environment_variable: {
+        EnvironmentVariable* v = environment_variable_of(r, what);
+        return v ? &v->attributes : nullptr;
+      }
     }
+    return nullptr;
+  }
+
+  // The environment variables by name, made when references are applied (EV_ statements
+  // are all read by then); the first of a name wins.
+  EnvironmentVariable* environment_variable_of(const Reference& r, std::string_view what) {
+    if (variables_by_name_.empty())
+      for (std::size_t i = 0; i < c_.environment_variables.size(); ++i)
+        variables_by_name_.emplace(c_.environment_variables[i].name, i);
+    if (const auto it = variables_by_name_.find(r.object); it != variables_by_name_.end())
+      return &c_.environment_variables[it->second];
+    warn(r.where, fmt::format("{} refers to environment variable '{}' which is not in the file (no EV_); ignored", what,
+                              r.object));
     return nullptr;
   }
 
   void apply_references() {
     for (PendingDefault& p : defaults_) {
-      const auto defs = definitions_named(p.name);
+      const auto defs = definitions_for_default(p);
       if (defs.empty()) warn(p.value.where, fmt::format("default for attribute '{}' which is not defined; ignored", p.name));
       for (AttributeDefinition* d : defs) d->default_value = convert(p.value, d, p.name);
     }
@@ -736,11 +1016,22 @@ class Parser {
         case ObjectKind::signal:
           if (Signal* s = signal_of(p.target, "CM_ SG_").first) s->comment = std::move(p.text);
           break;
-        case ObjectKind::environment_variable: break;
+        case ObjectKind::environment_variable:
+          if (EnvironmentVariable* v = environment_variable_of(p.target, "CM_ EV_")) v->comment = std::move(p.text);
+          break;
       }
     }
-    for (PendingValues& p : values_)
-      if (Signal* s = signal_of(p.target, "VAL_").first) s->value_descriptions = std::move(p.values);
+    for (PendingValues& p : values_) {
+      if (p.target.kind == ObjectKind::environment_variable) {
+        if (EnvironmentVariable* v = environment_variable_of(p.target, "VAL_"))
+          v->value_descriptions = std::move(p.values);
+      } else if (Signal* s = signal_of(p.target, "VAL_").first) {
+        s->value_descriptions = std::move(p.values);
+      }
+    }
+    for (const PendingDataSize& p : data_sizes_)
+      if (EnvironmentVariable* v = environment_variable_of(p.target, "ENVVAR_DATA_")) v->data_size = p.size;
+    apply_relation_attributes();
     for (const PendingValueType& p : value_types_)
       if (Signal* s = signal_of(p.target, "SIG_VALTYPE_").first)
         s->value_type = p.type == 1 ? ValueType::float32 : p.type == 2 ? ValueType::float64 : ValueType::integer;
@@ -750,8 +1041,82 @@ class Parser {
           if (n != no_node && std::find(m->senders.begin(), m->senders.end(), n) == m->senders.end())
             m->senders.push_back(std::move(n));
     for (PendingGroup& p : groups_)
-      if (Message* m = message_of(p.target, "SIG_GROUP_")) m->signal_groups.push_back(std::move(p.group));
+      if (Message* m = message_of(p.target, "SIG_GROUP_")) {
+        keep_signals_of(*m, p);
+        m->signal_groups.push_back(std::move(p.group));
+      }
     apply_multiplexing();
+  }
+
+  // A group keeps the signals its message has; the others are left out with a warning.
+  void keep_signals_of(const Message& m, PendingGroup& p) {
+    const SignalNames& names = signal_names(m);
+    std::erase_if(p.group.signals, [&](const std::string& signal) {
+      if (names.count(signal)) return false;
+      warn(p.target.where, fmt::format("SIG_GROUP_ '{}' names signal '{}' which message '{}' does not have; left out",
+                                       p.group.name, signal, m.name));
+      return true;
+    });
+  }
+
+  void apply_relation_attributes() {
+    for (PendingRelation& p : relations_) {
+      const AttributeDefinition* d = definition_for(p.name, p.relation);
+      if (!d) warn(p.target.where, fmt::format("attribute '{}' is not defined (no BA_DEF_REL_)", p.name));
+      AttributeValue value = convert(p.value, d, p.name);
+      if (!find_node(p.node)) {
+        warn(p.target.where, fmt::format("BA_REL_ refers to node '{}' which is not in BU_; ignored", p.node));
+        continue;
+      }
+      RelationAttribute a;
+      a.relation = p.relation;
+      a.node = std::move(p.node);
+      a.name = std::move(p.name);
+      a.value = std::move(value);
+      a.location = p.target.where;
+      if (!relate(a, p.target)) continue;
+      set_relation_attribute(std::move(a));
+    }
+  }
+
+  // Fills in what the node of `a` is related to; false (with a warning) when the file does
+  // not have it.
+  bool relate(RelationAttribute& a, const Reference& target) {
+    switch (a.relation) {
+      case AttributeScope::node_message:
+        if (const Message* m = message_of(target, "BA_REL_")) {
+          a.message_id = m->dbc_id();
+          return true;
+        }
+        return false;
+      case AttributeScope::node_signal:
+        if (const Signal* s = signal_of(target, "BA_REL_").first) {
+          a.message_id = message_of(target, "BA_REL_")->dbc_id();
+          a.object = s->name;
+          return true;
+        }
+        return false;
+      case AttributeScope::node_environment_variable:
+        if (const EnvironmentVariable* v = environment_variable_of(target, "BA_REL_")) {
+          a.object = v->name;
+          return true;
+        }
+        return false;
+      default: return false;
+    }
+  }
+
+  // A later BA_REL_ for the same relation and name replaces the earlier one, as BA_ does.
+  // Found by a key, not a search: a CANdb++ file has a timeout per signal and receiver,
+  // thousands of BA_REL_.
+  void set_relation_attribute(RelationAttribute a) {
+    std::string key = fmt::format("{}\x1F{}\x1F{}\x1F{}\x1F{}", static_cast<int>(a.relation), a.node, a.message_id,
+                                  a.object, a.name);
+    const auto [it, fresh] = relation_index_.emplace(std::move(key), c_.relation_attributes.size());
+    if (fresh)
+      c_.relation_attributes.push_back(std::move(a));
+    else
+      c_.relation_attributes[it->second] = std::move(a);
   }
 
   // m<N> selects by the message's multiplexer; SG_MUL_VAL_ names the multiplexer and the
@@ -799,11 +1164,25 @@ class Parser {
   std::vector<PendingMultiplex> multiplex_;
   std::vector<PendingSenders> senders_;
   std::vector<PendingGroup> groups_;
+  std::vector<PendingRelation> relations_;
+  std::vector<PendingDataSize> data_sizes_;
+  std::unordered_map<std::string_view, std::size_t> variables_by_name_;  // see environment_variable_of()
+  std::unordered_map<std::string, std::size_t> relation_index_;          // see set_relation_attribute()
+  struct SkippedCount {
+    const SkippedStatement* kind;
+    SourceLocation first;
+    std::size_t count;
+  };
+  std::vector<SkippedCount> skipped_;  // kinds of skipped statements, in the order first seen
 };
 
 }  // namespace
 
 Database parse_dbc(std::string_view text, std::string source_name) {
+  // A byte order mark is not text: a file that has one and is still not valid UTF-8 (edited
+  // with a cp1252 tool) is read as cp1252 without it.
+  constexpr std::string_view utf8_bom = "\xEF\xBB\xBF";
+  if (text.substr(0, utf8_bom.size()) == utf8_bom) text.remove_prefix(utf8_bom.size());
   if (detail::is_valid_utf8(text)) return Database(Parser(text, std::move(source_name)).run());
   const std::string utf8 = detail::cp1252_to_utf8(text);
   return Database(Parser(utf8, std::move(source_name)).run());

@@ -93,6 +93,15 @@ std::string_view Scanner::peek_name() noexcept {
   return std::string_view(pos_, static_cast<std::size_t>(p - pos_));
 }
 
+char Scanner::peek_after_name() noexcept {
+  const std::string_view next = peek_name();
+  if (next.empty()) return '\0';
+  const char* p = next.data() + next.size();
+  while (p < end_ && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\f' || *p == '\v')) ++p;
+  if (p == end_ || (p + 1 < end_ && p[0] == '/' && p[1] == '/')) return '\n';
+  return *p;
+}
+
 std::string_view Scanner::name(std::string_view what) {
   std::string_view out;
   if (!try_name(out)) fail_expected(what);
@@ -119,6 +128,12 @@ std::string Scanner::quoted(std::string_view what) {
       out += pos_[1];
       pos_ += 2;
       run = pos_;
+      continue;
+    }
+    if (c == '\r' && pos_ + 1 < end_ && pos_[1] == '\n') {
+      // A line end inside a string is "\n" whatever the file uses (as cantools reads it).
+      out.append(run, pos_);
+      run = ++pos_;
       continue;
     }
     if (c == '\n') {
@@ -203,6 +218,21 @@ std::int64_t Scanner::integer(std::string_view what) {
   fail_at(t.where, fmt::format("expected {} (an integer), found '{}'", what, t.text));
 }
 
+std::int64_t Scanner::integer_bits(std::string_view what) {
+  if (skip_blanks() && is_digit(*pos_)) {
+    // Above 2^63 - 1 only as unsigned digits; anything else is an ordinary integer.
+    const char* p = pos_;
+    while (p < end_ && is_digit(*p)) ++p;
+    const bool plain_digits = p == end_ || (*p != '.' && *p != 'e' && *p != 'E');
+    std::uint64_t v = 0;
+    const auto [ptr, ec] = std::from_chars(pos_, p, v);
+    (void)ptr;
+    if (plain_digits && ec == std::errc() && v > static_cast<std::uint64_t>(INT64_MAX))
+      return static_cast<std::int64_t>(unsigned_integer(what));
+  }
+  return integer(what);
+}
+
 std::uint64_t Scanner::unsigned_integer(std::string_view what) {
   if (!skip_blanks() || !is_digit(*pos_)) fail_expected(what);
   const SourceLocation where = location();
@@ -260,6 +290,20 @@ void Scanner::skip_statement() {
   fail_at(start, "statement is not terminated (missing ';')");
 }
 
+void Scanner::skip_token() {
+  if (!skip_blanks()) return;
+  if (*pos_ == '"') {
+    quoted("a string");
+    return;
+  }
+  if (is_name_char(*pos_))
+    while (pos_ < end_ && is_name_char(*pos_)) ++pos_;
+  else
+    ++pos_;
+  last_token_end_ = pos_;
+  last_token_line_ = line_;
+}
+
 std::string Scanner::describe_next() {
   if (!skip_blanks()) return "end of file";
   const char c = *pos_;
@@ -286,7 +330,7 @@ std::string Scanner::format_warning(SourceLocation where, std::string_view messa
 void Scanner::fail(std::string_view message) { fail_at(location(), message); }
 
 void Scanner::fail_at(SourceLocation where, std::string_view message) const {
-  throw Error(errc::bad_input_file, format_error(where, message));
+  throw SyntaxError(format_error(where, message), where, std::string(message));
 }
 
 void Scanner::fail_expected(std::string_view what) {

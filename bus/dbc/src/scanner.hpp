@@ -9,8 +9,25 @@
 #include <string_view>
 
 #include "vecusim/dbc/attributes.hpp"
+#include "vecusim/error.hpp"
 
 namespace vecusim::dbc::detail {
+
+/// What the scanner throws for text that does not follow the grammar: an Error whose text
+/// is "file:line:col: error: message", with the place and the message kept apart so that a
+/// statement read for information only can turn it into a warning (see Parser).
+class SyntaxError : public Error {
+ public:
+  SyntaxError(const std::string& text, SourceLocation where, std::string message)
+      : Error(errc::bad_input_file, text), where_(where), message_(std::move(message)) {}
+
+  SourceLocation where() const noexcept { return where_; }
+  const std::string& message() const noexcept { return message_; }
+
+ private:
+  SourceLocation where_;
+  std::string message_;
+};
 
 /// A number as written: its text, and whether it is an integer (no '.', no exponent).
 struct NumberToken {
@@ -44,13 +61,20 @@ class Scanner {
   bool try_name(std::string_view& out) noexcept;
   /// The next token if it is a name, without taking it; empty otherwise.
   std::string_view peek_name() noexcept;
-  /// A double-quoted string; \" inside it is a quote.
+  /// What follows the next token, a name, on its line: the first character after blanks,
+  /// or '\n' when the line (or the text) ends there or a "//" comment follows. '\0' when
+  /// the next token is not a name.
+  char peek_after_name() noexcept;
+  /// A double-quoted string; \" inside it is a quote, and a CRLF line end is "\n".
   std::string quoted(std::string_view what);
   bool next_is_quote() noexcept { return peek() == '"'; }
 
   NumberToken number(std::string_view what);
   double real(std::string_view what);
   std::int64_t integer(std::string_view what);
+  /// An integer from -2^63 to 2^64 - 1, as its 64 bits (two's complement): the raw values of
+  /// 64-bit signals, which may be unsigned and above 2^63 - 1.
+  std::int64_t integer_bits(std::string_view what);
   /// Digits only (no sign): ids, bit positions, multiplexer values.
   std::uint64_t unsigned_integer(std::string_view what);
   bool next_is_number() noexcept;
@@ -60,6 +84,8 @@ class Scanner {
 
   /// Skips to the ';' that ends the current statement (strings may contain ';').
   void skip_statement();
+  /// Skips the next token: a name or number, a string, or one other character.
+  void skip_token();
 
   [[noreturn]] void fail(std::string_view message);
   [[noreturn]] void fail_at(SourceLocation where, std::string_view message) const;

@@ -33,6 +33,51 @@ struct Node {
   Attributes attributes;
 };
 
+/// EV_ type: 0 integer, 1 float, 2 string. CANdb++ writes a "data" variable as an integer
+/// with access type DUMMY_NODE_VECTOR8000 and its size in ENVVAR_DATA_.
+enum class EnvironmentVariableType : std::uint8_t { integer, floating, string };
+
+/// An environment variable (EV_) of the tools that simulate the network (CANoe), with what
+/// CM_ EV_, BA_ EV_, VAL_ and ENVVAR_DATA_ say about it. Kept as written; the codec does
+/// not use it.
+///
+///   EV_ Heater: 0 [0|3] "" 1 12 DUMMY_NODE_VECTOR0 Engine,Brake;
+///       name    type [min|max] unit initial id access_type access_nodes
+struct EnvironmentVariable {
+  std::string name;
+  EnvironmentVariableType type = EnvironmentVariableType::integer;
+  double minimum = 0.0;
+  double maximum = 0.0;
+  std::string unit;
+  double initial_value = 0.0;
+  std::uint64_t id = 0;  ///< ev_id, which the DBC documentation calls obsolete
+  /// As written: DUMMY_NODE_VECTOR0 unrestricted, 1 read, 2 write, 3 read and write; CANdb++
+  /// adds 8000 for string and data variables (DUMMY_NODE_VECTOR8000).
+  std::string access_type;
+  std::vector<std::string> access_nodes;  ///< Vector__XXX ("no node") is left out
+  std::uint32_t data_size = 0;            ///< ENVVAR_DATA_: bytes of a data variable, 0 otherwise
+  std::string comment;
+  std::vector<ValueDescription> value_descriptions;  ///< VAL_ labels, sorted by raw value
+  Attributes attributes;
+  SourceLocation location;
+};
+
+/// A BA_REL_: an attribute of a node together with a message, a signal or an environment
+/// variable, such as GenSigTimeoutTime of a signal at one of its receivers.
+///
+///   BA_REL_ "GenSigTimeoutTime" BU_SG_REL_ Brake SG_ 100 Speed 500;
+///   BA_REL_ "MsgProject" BU_BO_REL_ Brake 100 2;
+///   BA_REL_ "EvAccess" BU_EV_REL_ Brake Heater 1;
+struct RelationAttribute {
+  AttributeScope relation = AttributeScope::node_signal;  ///< node_message, node_signal or node_environment_variable
+  std::string node;
+  std::uint32_t message_id = 0;  ///< Message::dbc_id() for node_message and node_signal
+  std::string object;            ///< the signal or environment variable; empty for node_message
+  std::string name;
+  AttributeValue value;
+  SourceLocation location;
+};
+
 /// Overlapping signals are warned of pair by pair, "signals 'A' and 'B' of message 'M'
 /// overlap (bit N)", for at most this many pairs per message; a message with more gets one
 /// more line instead of the rest, "... and K more overlapping pairs in message 'M'" (4 000
@@ -65,7 +110,10 @@ struct DatabaseContent {
   std::vector<Signal> independent_signals;
   std::vector<AttributeDefinition> attribute_definitions;
   Attributes attributes;  ///< network attributes
-  std::vector<std::string> environment_variables;  ///< EV_ names (their details are not kept)
+  std::vector<EnvironmentVariable> environment_variables;
+  /// BA_REL_ values in file order, one per relation and name (a later one replaces an
+  /// earlier one); their definitions are in attribute_definitions with a relation scope.
+  std::vector<RelationAttribute> relation_attributes;
   /// Things the file gets away with that a stricter tool refuses, "file:line:col: warning: ...".
   /// Building a Database keeps at most max_kept_warnings of them, and at most
   /// max_overlap_warnings_per_message overlapping pairs per message, each cap followed by
@@ -94,7 +142,8 @@ class Database {
   std::span<const ValueTable> value_tables() const noexcept { return c_.value_tables; }
   std::span<const AttributeDefinition> attribute_definitions() const noexcept { return c_.attribute_definitions; }
   const Attributes& attributes() const noexcept { return c_.attributes; }
-  std::span<const std::string> environment_variables() const noexcept { return c_.environment_variables; }
+  std::span<const EnvironmentVariable> environment_variables() const noexcept { return c_.environment_variables; }
+  std::span<const RelationAttribute> relation_attributes() const noexcept { return c_.relation_attributes; }
   /// At most max_kept_warnings lines, and one more when some were left out.
   std::span<const std::string> warnings() const noexcept { return c_.warnings; }
 
@@ -102,6 +151,7 @@ class Database {
   const Message* find(std::string_view message_name) const noexcept;
   const Node* find_node(std::string_view node_name) const noexcept;
   const ValueTable* find_value_table(std::string_view table_name) const noexcept;
+  const EnvironmentVariable* find_environment_variable(std::string_view variable_name) const noexcept;
   /// As find(), but throws vecusim::Error (errc::bad_value) naming the closest message.
   const Message& message(std::string_view message_name) const;
   const Message& message(bus::CanId id) const;
@@ -114,12 +164,25 @@ class Database {
   std::optional<AttributeValue> attribute(const Node& node, std::string_view name) const;
   std::optional<AttributeValue> attribute(const Message& message, std::string_view name) const;
   std::optional<AttributeValue> attribute(const Signal& signal, std::string_view name) const;
+  std::optional<AttributeValue> attribute(const EnvironmentVariable& variable, std::string_view name) const;
+
+  /// A relation attribute (BA_REL_) of a node with a message, a signal of that message or
+  /// an environment variable, or the definition's default (BA_DEF_DEF_REL_) when the pair
+  /// has none; nothing when there is neither.
+  std::optional<AttributeValue> relation_attribute(std::string_view name, const Node& node,
+                                                   const Message& message) const;
+  std::optional<AttributeValue> relation_attribute(std::string_view name, const Node& node, const Message& message,
+                                                   const Signal& signal) const;
+  std::optional<AttributeValue> relation_attribute(std::string_view name, const Node& node,
+                                                   const EnvironmentVariable& variable) const;
 
   /// The network's BusType attribute ("CAN", "CAN FD"), empty without one.
   std::string bus_type() const;
 
  private:
   std::optional<AttributeValue> lookup(const Attributes& own, std::string_view name, AttributeScope scope) const;
+  std::optional<AttributeValue> relation_lookup(std::string_view name, AttributeScope relation, const Node& node,
+                                                std::uint32_t message_id, std::string_view object) const;
   void resolve();
 
   DatabaseContent c_;
@@ -129,8 +192,10 @@ class Database {
 
 /// Parses DBC text. `source_name` names the text in messages. The text may be UTF-8 or
 /// Windows-1252 (cp1252, what CANdb++ writes; recognised because it is not valid UTF-8)
-/// and use LF or CRLF line ends; strings in the result are UTF-8. Throws vecusim::Error
-/// (errc::bad_input_file) with "name:line:col: error: expected ..., found ...".
+/// and use LF or CRLF line ends; strings in the result are UTF-8, with "\n" line ends.
+/// What is skipped or taken leniently is listed in warnings() (bus/dbc/README.md, "What the
+/// reader accepts"). Throws vecusim::Error (errc::bad_input_file) with
+/// "name:line:col: error: expected ..., found ...".
 Database parse_dbc(std::string_view text, std::string source_name = "<dbc>");
 
 /// Reads and parses a DBC file; the file's path names it in messages.
