@@ -90,7 +90,10 @@ TEST(Supervision, ASecondInterruptEndsAStuckRunAtOnce) {
   const auto dir = fresh_dir("supervision-second-interrupt");
   const pid_t pid = vecusim::test::spawn_vecusim({"run", scenario(dir, 5).string(), "--out", (dir / "out").string(), "-q"});
   ASSERT_GT(pid, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // in the loop by now
+  // The run has begun once its signals file exists; it reaches the loop at 5 ms of 20.
+  for (int i = 0; i < 600 && !std::filesystem::exists(dir / "out" / ".signals.csv.partial"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   kill(pid, SIGINT);
