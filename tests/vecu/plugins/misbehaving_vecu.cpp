@@ -11,7 +11,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-volatile int sink = 0;
+volatile unsigned sink = 0;  // unsigned: the endless loop wraps it without undefined behaviour
 const int read_only = 0;  // in a read-only segment
 volatile int depth_limit = 1 << 30;  // never reached: the stack ends long before
 
