@@ -181,9 +181,10 @@ void Supervisor::wait_for_child(const Kernel& kernel) {
     // True when the child has ended (or there is no pidfd and the timeout is infinite).
     if (pidfd < 0) {
       if (timeout_ms < 0) return true;
-      int status = 0;
       for (int waited = 0; waited < timeout_ms; waited += 10) {
-        if (waitpid(child_, &status, WNOHANG | WNOWAIT) == child_) return true;
+        siginfo_t info{};  // waitid leaves it zero while the child runs
+        if (waitid(P_PID, static_cast<id_t>(child_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == child_)
+          return true;
         usleep(10'000);
       }
       return false;
