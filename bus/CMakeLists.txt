@@ -14,6 +14,9 @@ add_library(vecusim_bus
   src/frame_end.cpp
   src/fault_confinement.cpp
   src/error_frame.cpp
+  src/error_signalling.cpp
+  src/error_handling.cpp
+  src/bus_faults.cpp
   src/can_bus.cpp
   src/release_cycle.cpp
   src/traffic_generator.cpp

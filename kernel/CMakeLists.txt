@@ -5,12 +5,14 @@ add_library(vecusim_kernel
   src/csv_text.cpp
   src/error.cpp
   src/event_queue.cpp
+  src/fault_section.cpp
   src/kernel.cpp
   src/random.cpp
   src/results.cpp
   src/scenario.cpp
   src/shared_object.cpp
   src/signal.cpp
+  src/signal_faults.cpp
   src/system.cpp
   src/time.cpp
   src/trace_hash.cpp

@@ -4,6 +4,7 @@
 // stuffing.
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,12 +15,31 @@
 #include "workloads.hpp"
 
 namespace vecusim::bus::bench {
+namespace {
 
-W2Result run_w2(TimePoint stop) {
+// Every n-th frame gets a bit flip, at a bit that moves through the frame's corruptible range.
+struct EveryNthFrame {
+  std::uint64_t n;
+  std::uint64_t seen = 0;
+  bool on_frame(const Transmission& t, Disturbance& out) {
+    if (++seen % n != 0) return false;
+    const std::optional<BitRange> range = corruptible_bits(t.frame);
+    if (!range) return false;
+    out.kind = Disturbance::Kind::bit_flip;
+    out.bit = range->first + static_cast<int>((seen / n) % static_cast<std::uint64_t>(range->last - range->first + 1));
+    return true;
+  }
+};
+
+}  // namespace
+
+W2Result run_w2(TimePoint stop, std::uint64_t error_every) {
   static constexpr int periods_ms[8] = {10, 20, 20, 40, 40, 100, 200, 200};
   Kernel kernel;
   CanBus bus(BusConfig{"w2", false, {500'000, 0}, StuffingMode::exact, BusTiming::exact});
   bus.bind(kernel);
+  EveryNthFrame errors{error_every};
+  if (error_every > 0) bus.medium().set_disturbance(DisturbanceSource::member<&EveryNthFrame::on_frame>(&errors));
   std::vector<std::unique_ptr<TrafficGenerator>> nodes;
   for (int n = 0; n < 8; ++n) {
     TrafficNodeConfig node;

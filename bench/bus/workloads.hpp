@@ -26,8 +26,9 @@ struct W2Result {
   std::uint64_t allocations = 0;  ///< after the warm-up (the first second)
 };
 
-/// W2, periodic: simulated over [0, stop).
-W2Result run_w2(TimePoint stop);
+/// W2, periodic: simulated over [0, stop). `error_every` = n > 0: every n-th frame on the
+/// wire has a bit flipped (a bit error, an error frame and the retransmission).
+W2Result run_w2(TimePoint stop, std::uint64_t error_every = 0);
 
 /// Heap allocations of the process so far (the counter of the allocation tests).
 std::uint64_t allocations_so_far() noexcept;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "frame_log.hpp"
+#include "vecusim/bus/bus_faults.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/results.hpp"
 
@@ -62,6 +63,7 @@ void CanBusComponent::initialize(ComponentContext& ctx) {
     file_->open(*ctx.results());
     log_ = std::make_unique<FrameLog>(*file_, bus_);
     bus_.add_observer(FrameHandler::member<&FrameLog::on_frame>(log_.get()));
+    bus_.medium().add_error_observer(ErrorHandler::member<&FrameLog::on_error>(log_.get()));
   }
   // The bus's traffic nodes start together: those that repeat share their release events.
   std::vector<TrafficSchedule::Node> nodes;
@@ -72,6 +74,12 @@ void CanBusComponent::initialize(ComponentContext& ctx) {
     nodes.push_back({g.get(), ctx.kernel().add_owner(name() + "." + g->config().name), jitter});
   }
   if (!nodes.empty()) traffic_.start(ctx.kernel(), ctx.kernel().add_owner(name() + " traffic"), nodes);
+  if (faults_) faults_->start(ctx.kernel());
+}
+
+BusFaults& CanBusComponent::faults() {
+  if (!faults_) faults_ = std::make_unique<BusFaults>(*this);
+  return *faults_;
 }
 
 void CanBusComponent::finish(ComponentContext& ctx) noexcept {
@@ -148,6 +156,42 @@ void CanBusComponent::report(nlohmann::json& summary) const {
   }
   bus["ids"] = std::move(ids);
   bus["deadline_misses"] = misses;
+  // Only for a bus on which frames could fail (bus/README.md, "Error handling"): the summary
+  // of every other bus stays as it was.
+  const BusErrorCounts& errors = bus_.medium().error_counts();
+  if (!errors.nodes.empty()) {
+    nlohmann::json e;
+    e["error_frames"] = errors.error_frames;
+    nlohmann::json by_kind;
+    for (ErrorKind k : {ErrorKind::bit, ErrorKind::stuff, ErrorKind::crc, ErrorKind::form, ErrorKind::ack})
+      by_kind[to_string(k)] = errors.by_kind[static_cast<int>(k)];
+    e["by_kind"] = std::move(by_kind);
+    e["silent_errors"] = errors.silent_errors;
+    e["lost_deliveries"] = errors.dropped;
+    e["delayed_deliveries"] = errors.delayed;
+    nlohmann::json nodes;
+    for (std::size_t i = 0; i < errors.nodes.size() && i < bus_.device_count(); ++i) {
+      const NetworkInterface& d = const_cast<CanBus&>(bus_).device(NodeIndex{static_cast<std::uint32_t>(i)});
+      const NodeErrorHistory& h = errors.nodes[i];
+      auto at = [&](std::uint32_t count, TimePoint t) {
+        return count > 0 ? nlohmann::json(to_seconds(t)) : nlohmann::json(nullptr);
+      };
+      nodes[d.name()] = {{"state", to_string(d.error_state())},
+                         {"tec", d.transmit_error_count()},
+                         {"rec", d.receive_error_count()},
+                         {"max_tec", h.max_transmit_errors},
+                         {"max_rec", h.max_receive_errors},
+                         {"error_passive", h.error_passive},
+                         {"first_error_passive_s", at(h.error_passive, h.first_error_passive)},
+                         {"bus_off", h.bus_off},
+                         {"first_bus_off_s", at(h.bus_off, h.first_bus_off)},
+                         {"recovered", h.recovered},
+                         {"last_recovered_s", at(h.recovered, h.last_recovered)},
+                         {"abandoned_frames", d.controller().frames_abandoned()}};
+    }
+    e["nodes"] = std::move(nodes);
+    bus["errors"] = std::move(e);
+  }
   summary["buses"][name()] = std::move(bus);
 }
 
@@ -174,6 +218,21 @@ std::string CanBusComponent::summary_text() const {
                                                          ms(s.mean_response()), ms(s.max_response));
     out += fmt::format("  {:<12} {:>9} {:>28} {:>10} {:>10}{}\n", id_text(s.id), s.frames, resp, wcrt, deadline,
                        s.dropped ? fmt::format("  ({} dropped)", s.dropped) : "");
+  }
+  const BusErrorCounts& errors = bus_.medium().error_counts();
+  if (errors.error_frames > 0 || errors.dropped > 0 || errors.delayed > 0 || errors.silent_errors > 0) {
+    out += fmt::format("  errors: {} error frames (bit {}, stuff {}, crc {}, form {}, ack {}), {} lost, {} delayed\n",
+                       errors.error_frames, errors.by_kind[0], errors.by_kind[1], errors.by_kind[2], errors.by_kind[3],
+                       errors.by_kind[4], errors.dropped, errors.delayed);
+    for (std::size_t i = 0; i < errors.nodes.size() && i < bus_.device_count(); ++i) {
+      const NodeErrorHistory& h = errors.nodes[i];
+      if (h.error_passive == 0 && h.bus_off == 0) continue;
+      const NetworkInterface& d = const_cast<CanBus&>(bus_).device(NodeIndex{static_cast<std::uint32_t>(i)});
+      out += fmt::format("  node '{}': error-passive {}x, bus-off {}x{}, now {} (TEC {}, REC {})\n", d.name(),
+                         h.error_passive, h.bus_off,
+                         h.bus_off > 0 ? fmt::format(" (first at {})", format(h.first_bus_off)) : "",
+                         to_string(d.error_state()), d.transmit_error_count(), d.receive_error_count());
+    }
   }
   return out;
 }

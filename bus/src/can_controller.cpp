@@ -5,13 +5,15 @@
 namespace vecusim::bus {
 
 CanController::CanController(Medium& medium, NodeIndex index, Layer layer, TransmitQueue& queue, FrameSource source,
-                             MessageSelector selector) noexcept
+                             MessageSelector selector, bool single_shot, BusOffRecovery recovery) noexcept
     : medium_(&medium),
       queue_(&queue),
       index_(index),
       driver_(layer == Layer::driver),
       source_(source),
-      selector_(selector) {}
+      selector_(selector),
+      single_shot_(single_shot),
+      confinement_(recovery) {}
 
 [[gnu::always_inline]] inline void CanController::offer(QueuedFrame* frame, bool after_win) noexcept {
   candidate_ = frame;
@@ -53,7 +55,10 @@ void CanController::queue_changed() {
 }
 
 void CanController::queued_at_front() {
-  replace_candidate(&queue_->front());
+  if (special_ != 0) [[unlikely]]
+    refresh_candidate();
+  else
+    replace_candidate(&queue_->front());
   medium_->request_arbitration();
 }
 
@@ -74,7 +79,11 @@ void CanController::transmit(Transmission& out, std::uint64_t arbitrations) noex
   out.attempts = q.attempts + static_cast<std::uint32_t>(arbitrations - q.joined);
   out.user = q.user;
   out.bits = q.bits;
-  if (driver_) {
+  if (&q == &retry_) {
+    retry_full_ = false;
+    retry_.candidate = false;
+    update_special();
+  } else if (driver_) {
     buffer_full_ = false;
     buffer_.candidate = false;
     buffer_.ticket = 0;
@@ -101,6 +110,68 @@ void CanController::load_buffer(const CanFrame& frame, TimePoint queued, std::ui
 void CanController::confirmed() {
   ++sent_;
   if (driver_) request_fetch();
+}
+
+// ---- error handling -------------------------------------------------------------------------
+
+QueuedFrame* CanController::special_frame() noexcept {
+  if (hold_ != 0) return nullptr;
+  if (driver_) return buffer_full_ ? &buffer_ : nullptr;
+  // A destroyed frame competes with the queue as it would inside the controller: first in
+  // FIFO order, else by priority (before a queued frame of the same key: it is older).
+  if (queue_->empty() || queue_->config().order == QueueOrder::fifo) return &retry_;
+  QueuedFrame& front = queue_->front();
+  return front.key < retry_.key ? &front : &retry_;
+}
+
+bool CanController::retransmit(const Transmission& t) noexcept {
+  if (single_shot_) {
+    ++abandoned_;
+    if (driver_) request_fetch();
+    return false;
+  }
+  QueuedFrame& slot = driver_ ? buffer_ : retry_;
+  const std::uint64_t ticket = slot.ticket + 1;
+  slot = QueuedFrame{t.frame, t.queued, arbitration_key(t.frame), ticket, t.attempts, 0, false, t.user, t.bits};
+  if (driver_)
+    buffer_full_ = true;
+  else
+    retry_full_ = true;
+  update_special();
+  refresh_candidate();
+  medium_->request_arbitration();
+  return true;
+}
+
+void CanController::drop_candidate() noexcept {
+  QueuedFrame* q = candidate_;
+  if (q == nullptr) return;
+  ++abandoned_;
+  q->candidate = false;
+  if (q == &retry_) {
+    retry_full_ = false;
+    update_special();
+  } else if (driver_) {
+    buffer_full_ = false;
+    buffer_.ticket = 0;
+  } else {
+    queue_->pop_front();
+  }
+  replace_candidate(best_frame());  // also when nothing is left: the medium must hear of it
+  if (driver_) request_fetch();
+}
+
+void CanController::hold(Hold reason) noexcept {
+  hold_ = static_cast<std::uint8_t>(hold_ | reason);
+  update_special();
+  refresh_candidate();
+}
+
+void CanController::release(Hold reason) {
+  hold_ = static_cast<std::uint8_t>(hold_ & ~reason);
+  update_special();
+  refresh_candidate();
+  medium_->request_arbitration();
 }
 
 }  // namespace vecusim::bus

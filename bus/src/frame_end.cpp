@@ -57,7 +57,7 @@ void write_trace_record(const Transmission& t, std::uint64_t bus_hash, std::uint
 
 }  // namespace
 
-void Medium::complete(const Transmission& t) {
+void Medium::complete(const Transmission& t, const std::uint8_t* excluded) {
   // The identifier's slot is looked up once, for its statistics and its receivers.
   const std::uint32_t id_slot = statistics_->slot(t.frame.id);
   statistics_->count_frame(id_slot, t);
@@ -66,7 +66,10 @@ void Medium::complete(const Transmission& t) {
       TraceHash::Tag::can_frame, trace_record_size(t),
       [&](std::byte* out) { write_trace_record(t, name_hash_, sender_hashes_[t.sender.value], out); });
   for (const FrameHandler& o : observers_) o(t);
-  receivers_.deliver(id_slot, t, nodes_);
+  if (excluded == nullptr) [[likely]]
+    receivers_.deliver(id_slot, t, nodes_);
+  else
+    receivers_.deliver_unless(id_slot, t, nodes_, [excluded](std::uint32_t node) { return excluded[node] != 0; });
   sender.controller().confirmed();
   if (const FrameHandler& confirm = sender.options().on_confirm) confirm(t);
 }

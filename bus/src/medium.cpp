@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "classical_stuffing.hpp"
+#include "medium_errors.hpp"
 #include "name_hash.hpp"
 #include "vecusim/bus/network_interface.hpp"
 #include "vecusim/detail/kernel_fast_path.hpp"
@@ -33,6 +34,8 @@ Medium::Medium(BusConfig config, BusStatistics& statistics)
   const std::uint32_t data = config_.rates.data_or_nominal();
   if (1'000'000'000 % data == 0) data_bit_ns_ = 1'000'000'000 / data;
 }
+
+Medium::~Medium() = default;
 
 FrameBits Medium::bits_of(const CanFrame& frame) const noexcept {
   // The common case without the dispatch of frame_bits() (same functions behind it).
@@ -62,6 +65,10 @@ void Medium::connect(NetworkInterface& node) {
   candidates_.resize(static_cast<std::uint32_t>(nodes_.size()));
   fetch_list_.reserve(nodes_.size());
   receivers_.node_attached();
+  if (node.options().single_shot) {
+    checks_ = true;
+    errors().single_shot.push_back(static_cast<std::uint32_t>(nodes_.size() - 1));
+  }
 }
 
 // ---- arbitration and frames ---------------------------------------------------------------
@@ -104,6 +111,9 @@ bool Medium::begin_frame() {
   if (!take_winner(in_flight_)) return false;
   in_flight_.end = in_flight_.arbitration_start + duration_of(in_flight_.bits);
   busy_ = true;
+  // A frame can fail (see the file comment), or nobody may be there to acknowledge it.
+  if (checks_ || nodes_.size() < 2) [[unlikely]]
+    check_frame();
   return true;
 }
 
@@ -153,7 +163,10 @@ void Medium::on_frame_end() {
 }
 
 bool Medium::end_frame() {
-  complete(in_flight_);
+  if (checked_) [[unlikely]]
+    finish_checked_frame();
+  else
+    complete(in_flight_);
   busy_ = false;
   if (candidates_.empty() && fetch_list_.empty()) return false;
   // The next arbitration belongs in Phase::arbitration of this instant, after every device

@@ -52,7 +52,8 @@ NetworkInterface::NetworkInterface(CanBus& bus, Medium& medium, BusStatistics& s
       options_(std::move(options)),
       queue_(options_.layer == Layer::driver ? QueueConfig{QueueOrder::priority, 1, OverflowPolicy::error}
                                              : options_.queue),
-      controller_(medium, index, options_.layer, queue_, options_.source, options_.selector) {}
+      controller_(medium, index, options_.layer, queue_, options_.source, options_.selector, options_.single_shot,
+                  options_.recovery) {}
 
 bool NetworkInterface::accepts(CanId id) const noexcept {
   if (options_.filters.empty()) return true;
@@ -137,5 +138,7 @@ void NetworkInterface::request_transmission() {
   if (options_.layer != Layer::driver) throw_wrong_layer(*medium_, name_, options_.layer, "request_transmission()");
   controller_.request_fetch();
 }
+
+void NetworkInterface::request_recovery() { medium_->request_recovery(index_); }
 
 }  // namespace vecusim::bus

@@ -149,6 +149,7 @@ BusComponentConfig read_bus_entry(const ConfigTable& entry) {
   }
   bus.stuffing = static_cast<StuffingMode>(entry.choice("stuffing", {"exact", "worst-case", "none"}, 0));
   bus.timing = static_cast<BusTiming>(entry.choice("timing", {"exact", "ideal"}, 0));
+  bus.ideal_acknowledge = entry.get_or<bool>("ideal_ack", false);
   out.frames_csv = entry.get_or<bool>("frames_csv", true);
   if (entry.has("stop_after_frames")) {
     const std::int64_t frames = entry.get<std::int64_t>("stop_after_frames");

@@ -1,5 +1,7 @@
 #include "vecusim/signal.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "vecusim/config.hpp"
@@ -19,12 +21,13 @@ std::string_view to_string(SignalType type) noexcept {
 SignalId SignalStore::add(std::string name, SignalType type, PortDirection direction, std::uint64_t initial,
                           std::string unit) {
   const auto index = static_cast<std::uint32_t>(ports_.size());
+  if (index >= filtered_bit) throw Error(errc::bad_scenario, fmt::format("too many ports: '{}'", name));
   if (!index_.emplace(name, index).second)
     throw Error(errc::bad_scenario, fmt::format("port '{}' is declared twice", name));
   ports_.push_back(PortInfo{std::move(name), type, direction, std::move(unit), initial});
   values_.push_back(initial);
   source_.push_back(UINT32_MAX);
-  fanout_stale_ = true;
+  fanout_state_ = FanoutState::stale;
   return SignalId{index};
 }
 
@@ -64,7 +67,7 @@ std::optional<std::string> SignalStore::connect(SignalId from, SignalId to) {
   connections_.push_back({from, to});
   // The input shows its source's current value from the start, not its own initial value.
   values_[to.index] = values_[from.index];
-  fanout_stale_ = true;
+  fanout_state_ = FanoutState::stale;
   return std::nullopt;
 }
 
@@ -74,6 +77,37 @@ std::optional<SignalId> SignalStore::source_of(SignalId input) const {
   return SignalId{s};
 }
 
+void SignalStore::add_filter(SignalId input, std::unique_ptr<ConnectionFilter> filter) {
+  const std::uint32_t from = source_.at(input.index);
+  if (from == UINT32_MAX)
+    throw Error(errc::bad_scenario, fmt::format("'{}' has no source to filter", ports_[input.index].name));
+  auto same = std::find_if(filtered_.begin(), filtered_.end(), [&](const Filtered& f) { return f.to == input.index; });
+  if (same == filtered_.end()) same = filtered_.insert(filtered_.end(), Filtered{from, input.index, {}});
+  same->chain.push_back(std::move(filter));
+  fanout_state_ = FanoutState::stale;
+}
+
+void SignalStore::deliver(const Filtered& f) noexcept {
+  std::uint64_t bits = values_[f.from];
+  for (const auto& filter : f.chain) bits = filter->deliver(bits);
+  values_[f.to] = bits;
+}
+
+void SignalStore::propagate_filtered(std::uint32_t from) noexcept {
+  if (fanout_state_ == FanoutState::stale) rebuild_fanout();
+  for (std::uint32_t i = fanout_begin_[from]; i < fanout_begin_[from + 1]; ++i) {
+    const std::uint32_t to = fanout_[i];
+    if (to & filtered_bit)
+      deliver(filtered_[to & ~filtered_bit]);
+    else
+      values_[to] = values_[from];
+  }
+}
+
+void SignalStore::deliver_filtered() noexcept {
+  for (const Filtered& f : filtered_) deliver(f);
+}
+
 void SignalStore::rebuild_fanout() {
   fanout_begin_.assign(ports_.size() + 1, 0);
   for (const Connection& c : connections_) ++fanout_begin_[c.from.index + 1];
@@ -81,7 +115,12 @@ void SignalStore::rebuild_fanout() {
   fanout_.assign(connections_.size(), 0);
   std::vector<std::uint32_t> fill(fanout_begin_.begin(), fanout_begin_.end() - 1);
   for (const Connection& c : connections_) fanout_[fill[c.from.index]++] = c.to.index;
-  fanout_stale_ = false;
+  for (std::uint32_t k = 0; k < filtered_.size(); ++k) {
+    const Filtered& f = filtered_[k];
+    const auto begin = fanout_.begin() + fanout_begin_[f.from], end = fanout_.begin() + fanout_begin_[f.from + 1];
+    *std::find(begin, end, f.to) = k | filtered_bit;
+  }
+  fanout_state_ = filtered_.empty() ? FanoutState::plain : FanoutState::filtered;
 }
 
 }  // namespace vecusim

@@ -14,9 +14,13 @@
 namespace vecusim::report {
 namespace {
 
-// The columns of can_frames.csv that the page reads.
+// The columns of can_frames.csv that the page reads. `kind` ("frame" or "error") is in the
+// files of runs with error handling; an error frame has a line per node that took part.
 struct FrameColumns {
   std::size_t bus, id, queued, start, end;
+  std::optional<std::size_t> kind;
+
+  bool error_line(const CsvReader& csv) const { return kind && csv.field(*kind) == "error"; }
 
   explicit FrameColumns(const CsvReader& csv) {
     auto need = [&](const char* name) {
@@ -25,6 +29,7 @@ struct FrameColumns {
       return *c;
     };
     bus = need("bus"), id = need("id"), queued = need("t_queued"), start = need("t_arb_start"), end = need("t_end");
+    kind = csv.column("kind");
   }
 };
 
@@ -58,11 +63,15 @@ std::optional<double> count_frames(const std::filesystem::path& file, Buses& bus
   while (csv.next()) {
     const double queued = csv.number(col.queued), end = csv.number(col.end);
     csv.number(col.start);  // checked here, used in the second pass
+    if (!last_end || *last_end < end) last_end = end;
+    if (col.error_line(csv)) {
+      entry(buses, csv.field(col.bus));  // a bus with error frames only still has its load chart
+      continue;                          // not a frame: no response time
+    }
     IdFrames& id = entry(entry(buses, csv.field(col.bus)).ids, csv.field(col.id));
     const double response_us = (end - queued) * 1e6;
     if (id.frames++ == 0 || id.max < response_us) id.max = response_us;
     id.range.add(response_us);
-    if (!last_end || *last_end < end) last_end = end;
   }
   return last_end;
 }
@@ -81,8 +90,17 @@ typename Map::mapped_type& counted(Map& map, std::string_view key, const CsvRead
 void bin_frames(const std::filesystem::path& file, Buses& buses) {
   CsvReader csv(file);
   const FrameColumns col(csv);
+  // The error frame whose first line was the last line seen: its other lines add no load.
+  std::string last_error;
   while (csv.next()) {
     BusFrames& bus = counted(buses, csv.field(col.bus), csv);
+    if (col.error_line(csv)) {
+      std::string key = fmt::format("{},{},{}", csv.field(col.bus), csv.field(col.start), csv.field(col.end));
+      if (key != last_error) bus.load->add(csv.number(col.start), csv.number(col.end));  // error frames load the bus
+      last_error = std::move(key);
+      continue;
+    }
+    last_error.clear();
     bus.load->add(csv.number(col.start), csv.number(col.end));
     IdFrames& id = counted(bus.ids, csv.field(col.id), csv);
     if (id.bins) id.bins->add((csv.number(col.end) - csv.number(col.queued)) * 1e6);

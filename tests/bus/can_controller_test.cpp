@@ -41,7 +41,9 @@ TEST(CanController, OffersTheFrontOfItsQueueAndKeepsItsAttempts) {
 
 TEST(BusStatistics, CountsWhatTheMediumCarriedAndWhatTheQueuesLost) {
   Kernel k;
-  CanBus can{BusConfig{}};
+  BusConfig config;
+  config.ideal_acknowledge = true;  // one node alone
+  CanBus can{config};
   can.bind(k);
   Recorder r;
   DeviceOptions o = r.options();

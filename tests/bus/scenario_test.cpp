@@ -112,9 +112,12 @@ TEST(BusScenario, TwoNodesRunAndReport) {
   std::istringstream lines(csv);
   std::string line;
   std::getline(lines, line);
-  EXPECT_EQ(line, "bus,sender,id,extended,fd,brs,dlc,data,t_queued,t_arb_start,t_end,bits,stuff_bits,attempts");
+  EXPECT_EQ(
+      line,
+      "bus,sender,id,extended,fd,brs,dlc,data,t_queued,t_arb_start,t_end,bits,stuff_bits,attempts,kind,error,node,"
+      "bit,tec,rec");
   std::getline(lines, line);
-  EXPECT_EQ(line, "body,door,0x0,0,0,0,8,0000000000000000,0,0,0.000254,127,16,1");
+  EXPECT_EQ(line, "body,door,0x0,0,0,0,8,0000000000000000,0,0,0.000254,127,16,1,frame,,,,,");
   int count = 1;
   while (std::getline(lines, line)) ++count;
   EXPECT_EQ(count, 17);
@@ -264,10 +267,12 @@ TEST(BusExamples, HighLoadIsSchedulableAndWithinItsBounds) {
 namespace vecusim::bus {
 namespace {
 
-// Two buses with one node each: a sends 0x10 every 10 ms, b (125 kbit/s) 0x20 every 5 ms.
+// Two buses with one node each (acknowledged ideally): a sends 0x10 every 10 ms, b
+// (125 kbit/s) 0x20 every 5 ms.
 const char* two_buses = R"(
 [[bus]]
 name = "a"
+ideal_ack = true
   [[bus.node]]
   name = "n"
     [[bus.node.message]]
@@ -276,6 +281,7 @@ name = "a"
 [[bus]]
 name = "b"
 bitrate = 125_000
+ideal_ack = true
   [[bus.node]]
   name = "m"
     [[bus.node.message]]
@@ -463,8 +469,38 @@ TEST(FrameLog, ARowHasEveryFieldInTheHeadersOrder) {
   t.attempts = 1;
   log.on_frame(t);
   EXPECT_EQ(fmt::to_string(file.buffer()),
-            "pt,ecu,0x18DAF110,1,1,1,9,00112233445566778899AABB,0.0015,0.00175,0.001982125,189,17,2\n"
-            "pt,ecu,0x7,0,1,0,1,AB,0.0015,0.00175,0.001982125,56,3,1\n");
+            "pt,ecu,0x18DAF110,1,1,1,9,00112233445566778899AABB,0.0015,0.00175,0.001982125,189,17,2,frame,,,,,\n"
+            "pt,ecu,0x7,0,1,0,1,AB,0.0015,0.00175,0.001982125,56,3,1,frame,,,,,\n");
+}
+
+// An error frame: a line per node that took part, the first detector first, written out by
+// hand from the header.
+TEST(FrameLog, AnErrorFrameHasALinePerNodeThatTookPart) {
+  CanBus bus{BusConfig{}};
+  bus.attach("a", DeviceOptions{});
+  bus.attach("b", DeviceOptions{});
+  bus.attach("c", DeviceOptions{});
+  FrameLogFile file;
+  FrameLog log(file, bus);
+  BusError e;
+  e.frame.frame = CanFrame::make(CanId::standard(0x120), std::vector<std::uint8_t>{0x01, 0x02});
+  e.frame.sender = NodeIndex{0};
+  e.frame.queued = TimePoint{std::chrono::microseconds(1000)};
+  e.frame.arbitration_start = TimePoint{std::chrono::microseconds(1002)};
+  e.frame.end = TimePoint{std::chrono::microseconds(1100)};
+  e.frame.bits = {80, 3, 0, 0};
+  e.frame.attempts = 1;
+  e.bit = 30;
+  e.first_detector = NodeIndex{1};
+  std::vector<NodeErrorView> nodes(3);
+  nodes[0] = {NodeIndex{0}, NodeRole::transmitter, true, ErrorKind::bit, 33, 8, 0, ErrorState::active};
+  nodes[1] = {NodeIndex{1}, NodeRole::receiver, true, ErrorKind::stuff, 30, 0, 9, ErrorState::active};
+  nodes[2] = {NodeIndex{2}, NodeRole::receiver, false, ErrorKind::bit, 0, 0, 0, ErrorState::bus_off};
+  e.nodes = nodes;
+  log.on_error(e);
+  EXPECT_EQ(fmt::to_string(file.buffer()),
+            "can,a,0x120,0,0,0,2,0102,0.001,0.001002,0.0011,31,3,1,error,stuff,b,30,0,9\n"
+            "can,a,0x120,0,0,0,2,0102,0.001,0.001002,0.0011,31,3,1,error,bit,a,33,8,0\n");
 }
 
 }  // namespace

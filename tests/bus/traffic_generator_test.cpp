@@ -383,6 +383,7 @@ TEST(TrafficGenerator, AttachingChecksTheMessagesAgainstThatBus) {
   BusConfig fd;
   fd.name = "chassis";
   fd.fd = true;
+  fd.ideal_acknowledge = true;  // the generator alone
   CanBus fd_bus{fd};
   fd_bus.bind(k);
   g.attach(fd_bus);

@@ -416,6 +416,7 @@ macro_step = "1ms"
 name = "body"
 kind = "can"
 bitrate = 500_000
+ideal_ack = true
 stop_after_frames = 3
 
   [[bus.node]]

@@ -77,6 +77,7 @@ TEST(NoAllocation, ReplayAllocatesNothingBeyondItsReader) {
 stop_time = "2s"
 [[bus]]
 name = "chassis"
+ideal_ack = true
 [[bus.replay]]
 file = "long.log"
 )");

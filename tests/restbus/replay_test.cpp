@@ -67,6 +67,7 @@ std::string scenario(const std::filesystem::path& file, const std::string& repla
 stop_time = "{}"
 [[bus]]
 name = "chassis"
+ideal_ack = true
 kind = "{}"
 bitrate = 500_000
 {}
@@ -169,7 +170,7 @@ TEST_P(ReplaySample, LoopPeriodGiven) {
 TEST_P(ReplaySample, ChannelsThatSelectNothingAreAnError) {
   const std::string e = test::error_of(dir_.write("s.toml", scenario(file(), "channels = [1]")));
   EXPECT_THAT(e,
-              HasSubstr("s.toml:10:12: error: [[bus.replay]] #1 of bus 'chassis': 'channels' selects no CAN frame of"));
+              HasSubstr("s.toml:11:12: error: [[bus.replay]] #1 of bus 'chassis': 'channels' selects no CAN frame of"));
   EXPECT_THAT(e, HasSubstr("(5 frames in the file)"));
 }
 
@@ -177,8 +178,8 @@ TEST_P(ReplaySample, CanFdFrameForAClassicalBusIsAnErrorNamingTheRecord) {
   const std::string e = test::error_of(dir_.write("s.toml", scenario(file(), "", "100ms", "can")));
   EXPECT_THAT(e, MatchesRegex(".*" + GetParam() + ": record 5 \\(t = [0-9.]+ms, id 0x456\\): (.|\n)*"));
   EXPECT_THAT(e, HasSubstr("bus 'chassis' is of kind \"can\""));
-  EXPECT_THAT(e,
-              MatchesRegex("(.|\n)*s\\.toml:9:8: note: the trace of \\[\\[bus.replay\\]\\] 'replay' of bus 'chassis'"));
+  EXPECT_THAT(
+      e, MatchesRegex("(.|\n)*s\\.toml:10:8: note: the trace of \\[\\[bus.replay\\]\\] 'replay' of bus 'chassis'"));
   // Leaving the FD frame out makes it fine.
   EXPECT_EQ("no error", test::error_of(dir_.write("s.toml", scenario(file(), "ids = [0x123]", "100ms", "can"))));
 }
@@ -190,9 +191,9 @@ TEST(Replay, BadTraceFileGivesTheReadersErrorWithFileAndLine) {
   test::TempDir dir("replay_bad");
   dir.write("bad.log", "(1.000000) can0 123#11\n(1.010000) can0 12G#00\n");
   const std::string e = test::error_of(dir.write("s.toml", scenario(dir / "bad.log", "")));
-  EXPECT_THAT(
-      e, MatchesRegex(".*bad\\.log:2: error: .*\n.*s\\.toml:9:8: note: the trace of \\[\\[bus.replay\\]\\] 'replay' of "
-                      "bus 'chassis'"))
+  EXPECT_THAT(e, MatchesRegex(
+                     ".*bad\\.log:2: error: .*\n.*s\\.toml:10:8: note: the trace of \\[\\[bus.replay\\]\\] 'replay' of "
+                     "bus 'chassis'"))
       << e;
 }
 

@@ -20,6 +20,7 @@ macro_step = "1ms"
 [[bus]]
 name = "chassis"
 bitrate = 500_000
+ideal_ack = true
 dbc = "chassis.dbc"
 {}
 {}
@@ -256,6 +257,7 @@ BA_ "GenMsgCycleTime" BO_ 512 20;
 stop_time = "100ms"
 [[bus]]
 name = "chassis"
+ideal_ack = true
 dbc = "two.dbc"
 nodes = ["A"]
 )");
@@ -298,6 +300,7 @@ BA_ "GenSigStartValue" SG_ 291 X 171;
 stop_time = "5ms"
 [[bus]]
 name = "chassis"
+ideal_ack = true
 kind = "can-fd"
 data_bitrate = 2_000_000
 dbc = "fd.dbc"

@@ -34,6 +34,7 @@ struct CsvFrame {
   unsigned dlc = 0;
   std::string data;  // lower-case hex digits
   std::int64_t t_end_ns = 0;
+  bool error = false;  // an error frame's line (kind = error)
 };
 
 std::int64_t seconds_text_to_ns(const std::string& s) {
@@ -62,7 +63,10 @@ std::vector<CsvFrame> read_csv(const std::filesystem::path& file) {
   std::istringstream in(test::slurp(file));
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ("bus,sender,id,extended,fd,brs,dlc,data,t_queued,t_arb_start,t_end,bits,stuff_bits,attempts", line);
+  EXPECT_EQ(
+      "bus,sender,id,extended,fd,brs,dlc,data,t_queued,t_arb_start,t_end,bits,stuff_bits,attempts,kind,error,node,bit,"
+      "tec,rec",
+      line);
   std::vector<CsvFrame> out;
   while (std::getline(in, line)) {
     const auto f = split(line);
@@ -75,6 +79,7 @@ std::vector<CsvFrame> read_csv(const std::filesystem::path& file) {
     c.dlc = static_cast<unsigned>(std::stoul(f.at(6)));
     for (char ch : f.at(7)) c.data += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     c.t_end_ns = seconds_text_to_ns(f.at(10));
+    c.error = f.at(14) == "error";
     out.push_back(c);
   }
   return out;
@@ -285,12 +290,72 @@ TEST_F(RunTraces, SummaryNamesFilesChannelsAndStart) {
             t.at("powertrain").at("files").get<std::vector<std::string>>());
 }
 
+// Error frames: one line per node that took part in can_frames.csv, one error frame record in
+// each trace, which python-can reads back as an error frame at the end of the error frame.
+TEST(Traces, ErrorFramesAreWrittenAsEachFormatWritesThemAndPythonCanReadsThem) {
+  test::TempDir dir("trace_errors");
+  dir.write("s.toml", R"([simulation]
+stop_time = "60ms"
+
+[[bus]]
+name = "body"
+bitrate = 500_000
+traces = ["candump", "asc", "blf"]
+  [[bus.node]]
+  name = "a"
+    [[bus.node.message]]
+    id = 0x100
+    period = "10ms"
+  [[bus.node]]
+  name = "b"
+    [[bus.node.message]]
+    id = 0x200
+    period = "10ms"
+    offset = "1ms"
+
+[[fault]]
+name = "flip"
+kind = "can-bit-error"
+bus = "body"
+id = 0x100
+count = 3
+from = "15ms"
+)");
+  const auto r = test::run_command(fmt::format("{} run '{}' --out '{}' --quiet", test::vecusim_exe(),
+                                               (dir / "s.toml").string(), (dir / "out").string()));
+  ASSERT_EQ(0, r.exit_code) << r.out;
+  // Each error frame has two lines (a and b took part); the trace has one record for it.
+  std::vector<CsvFrame> records;
+  int error_lines = 0;
+  for (const CsvFrame& c : read_csv(dir / "out" / "can_frames.csv")) {
+    if (c.error && ++error_lines % 2 == 0) continue;
+    records.push_back(c);
+  }
+  EXPECT_EQ(error_lines, 6);
+  // 0x100 at 20 ms is destroyed three times and then sent: 6 + 6 frames and 3 error frames.
+  ASSERT_EQ(records.size(), 15u);
+  for (const char* file : {"can.log", "can.asc", "can.blf"}) {
+    const json py = python_read(dir / "out" / file, "asc-relative");
+    ASSERT_EQ(py.size(), records.size()) << file;
+    const double t0 = py[0].at("t").get<double>() - static_cast<double>(records[0].t_end_ns) * 1e-9;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      const std::string where = fmt::format("{} record {}", file, i);
+      EXPECT_EQ(records[i].error, py[i].at("error").get<bool>()) << where;
+      if (!records[i].error) {
+        EXPECT_EQ(records[i].id, py[i].at("id").get<std::uint32_t>()) << where;
+      }
+      EXPECT_NEAR(static_cast<double>(records[i].t_end_ns) * 1e-9, py[i].at("t").get<double>() - t0, 1e-6) << where;
+    }
+  }
+}
+
 TEST(Traces, DefaultStartAndExplicitChannel) {
   test::TempDir dir("traces_default");
   dir.write("s.toml", R"([simulation]
 stop_time = "30ms"
 [[bus]]
 name = "only"
+ideal_ack = true
 traces = ["candump"]
 trace_channel = 7
   [[bus.node]]
@@ -343,6 +408,7 @@ TEST(Traces, OffsetDateTimeIsConvertedToUtc) {
 stop_time = "5ms"
 [[bus]]
 name = "only"
+ideal_ack = true
 traces = ["candump"]
 trace_start = 2026-01-01T01:30:00+01:00
   [[bus.node]]

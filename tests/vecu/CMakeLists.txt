@@ -38,7 +38,7 @@ add_dependencies(vecu_allocation_tests vecu_test_plugins hello_vecu)
 
 # The vecusim command line with plug-ins, and a plug-in built out of tree against the
 # installed SDK.
-vecusim_add_test(vecu_cli_tests SOURCES cli_test.cpp check_no_load_test.cpp out_of_tree_test.cpp supervision_test.cpp LIBS nlohmann_json::nlohmann_json LABEL integration)
+vecusim_add_test(vecu_cli_tests SOURCES cli_test.cpp check_no_load_test.cpp can_state_test.cpp out_of_tree_test.cpp supervision_test.cpp LIBS nlohmann_json::nlohmann_json LABEL integration)
 target_compile_definitions(vecu_cli_tests PRIVATE ${vecu_test_definitions} VECUSIM_CMAKE_COMMAND="${CMAKE_COMMAND}"
                                                   VECUSIM_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_include_directories(vecu_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)

@@ -97,7 +97,7 @@ TEST(AbiRefusal, WrongAbiVersion) {
 TEST(AbiRefusal, DescriptorTooSmall) {
   const std::string f = test_plugin("broken_small_struct");
   EXPECT_EQ(load_error(f), "plug-in '" + f + "': descriptor struct_size is 24 bytes; ABI version 1 needs " +
-                               std::to_string(sizeof(Vecu_PluginApi)));
+                               std::to_string(VECU_PLUGIN_API_SIZE_BASE) + " at least");
 }
 
 TEST(AbiRefusal, MissingFunction) {

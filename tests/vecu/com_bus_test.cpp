@@ -19,8 +19,9 @@ using testing::test_plugin;
 using testing::value;
 
 std::string header(const std::string& stop, const std::string& timing = "exact") {
-  return "[simulation]\nstop_time = \"" + stop + "\"\n\n[[bus]]\nname = \"can0\"\nbitrate = 500000\ntiming = \"" +
-         timing + "\"\n\n";
+  // ideal_ack: some of these buses carry one vECU alone.
+  return "[simulation]\nstop_time = \"" + stop +
+         "\"\n\n[[bus]]\nname = \"can0\"\nbitrate = 500000\nideal_ack = true\ntiming = \"" + timing + "\"\n\n";
 }
 
 std::string probe(const std::string& name, const std::string& params = "{}", const std::string& can = "") {

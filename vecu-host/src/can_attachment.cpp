@@ -43,6 +43,9 @@ void CanAttachment::attach(bus::CanBusComponent& bus, const std::vector<bus::Can
   bus::DeviceOptions o;
   o.on_receive = bus::FrameHandler::member<&CanAttachment::on_receive>(this);
   o.on_confirm = bus::FrameHandler::member<&CanAttachment::on_confirm>(this);
+  o.on_error_state = bus::ErrorStateHandler::member<&CanAttachment::on_error_state>(this);
+  o.single_shot = settings_.single_shot;
+  o.recovery = settings_.recovery_on_request ? bus::BusOffRecovery::on_request : bus::BusOffRecovery::automatic;
   for (bus::CanId id : accepted) o.filters.push_back(bus::AcceptanceFilter::exact(id));
   if (o.filters.empty())  // an empty list accepts everything; this one matches no identifier
     o.filters.push_back({0xFFFF'FFFFu, 0xFFFF'FFFFu, bus::AcceptanceFilter::Format::any});
@@ -129,6 +132,43 @@ void CanAttachment::on_confirm(const bus::Transmission& t) {
   const Vecu_CanFrame frame = to_abi(t.frame);
   const Vecu_Status s = api_->tx_confirmation(instance_, index_, &frame, t.end.time_since_epoch().count());
   if (s != VECU_OK) plugin_failed("tx confirmation", s);
+}
+
+namespace {
+
+Vecu_CanErrorState to_abi(bus::ErrorState state, int transmit_errors, int receive_errors) {
+  constexpr std::uint32_t states[] = {VECU_CAN_ERROR_ACTIVE, VECU_CAN_ERROR_PASSIVE, VECU_CAN_BUS_OFF};
+  return {sizeof(Vecu_CanErrorState), states[static_cast<int>(state)], static_cast<std::uint32_t>(transmit_errors),
+          static_cast<std::uint32_t>(receive_errors)};
+}
+
+}  // namespace
+
+void CanAttachment::on_error_state(const bus::ErrorStateChange& change) {
+  // A plug-in of an earlier SDK has no such function: its controller changes state all the same.
+  if (api_->struct_size < sizeof(Vecu_PluginApi) || api_->can_error_state_changed == nullptr) return;
+  const Vecu_CanErrorState state = to_abi(change.state, change.transmit_errors, change.receive_errors);
+  const Vecu_Status s =
+      api_->can_error_state_changed(instance_, index_, &state, change.time.time_since_epoch().count());
+  if (s != VECU_OK) plugin_failed("CAN error state indication", s);
+}
+
+Vecu_Status CanAttachment::error_state(Vecu_CanErrorState& state, std::string& /*why*/) const {
+  if (nic_ == nullptr) {
+    state = to_abi(bus::ErrorState::active, 0, 0);
+    return VECU_OK;
+  }
+  state = to_abi(nic_->error_state(), nic_->transmit_error_count(), nic_->receive_error_count());
+  return VECU_OK;
+}
+
+Vecu_Status CanAttachment::request_recovery(std::string& why) {
+  if (nic_ == nullptr) {
+    why = "can_request_recovery: the controller is not on a bus";
+    return VECU_E_STATE;
+  }
+  nic_->request_recovery();
+  return VECU_OK;
 }
 
 bool CanAttachment::next_frame(bus::MessageSelector selector, bus::CanFrame& frame, TimePoint& queued,

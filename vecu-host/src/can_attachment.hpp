@@ -9,6 +9,9 @@
 // A failure of the plug-in in one of these stops the run, naming the vECU.
 // Exact values (VECU_ENCODING_SCALED_EXACT) of a sent frame go into the ExactValueStore
 // that every vECU on the bus shares, under the frame's tag; receivers get them with the frame.
+// Error state changes of the controller (bus/README.md, "Error handling") go to the plug-in's
+// can_error_state_changed, when its descriptor has it; it reads the counters and asks for
+// recovery through the host API.
 #pragma once
 
 #include <cstdint>
@@ -48,6 +51,9 @@ class CanAttachment {
   // Requests of the plug-in.
   Vecu_Status write(const Vecu_CanFrame& frame, std::string& why);
   Vecu_Status request_transmission(std::string& why);
+  /// The controller's error state and counters (before attach: error-active, 0, 0).
+  Vecu_Status error_state(Vecu_CanErrorState& state, std::string& why) const;
+  Vecu_Status request_recovery(std::string& why);
 
   std::uint64_t frames_sent() const noexcept { return nic_ ? nic_->frames_sent() : 0; }
   std::uint64_t frames_received() const noexcept { return nic_ ? nic_->frames_received() : 0; }
@@ -56,6 +62,7 @@ class CanAttachment {
  private:
   void on_receive(const bus::Transmission& t);
   void on_confirm(const bus::Transmission& t);
+  void on_error_state(const bus::ErrorStateChange& change);
   bool next_frame(bus::MessageSelector selector, bus::CanFrame& frame, TimePoint& queued, std::uint64_t& user);
   std::uint64_t keep_exact(const Vecu_CanFrame& frame);
   [[noreturn]] void plugin_failed(const char* what, Vecu_Status status) const;

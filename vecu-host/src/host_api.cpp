@@ -226,6 +226,24 @@ Vecu_Status can_request_transmission(Vecu_Host* host, std::uint32_t controller) 
   });
 }
 
+Vecu_Status can_get_error_state(Vecu_Host* host, std::uint32_t controller, Vecu_CanErrorState* state) {
+  return guarded(host, [&](HostState& s) {
+    if (controller >= s.controllers.size())
+      return refuse(s, VECU_E_PARAM, fmt::format("can_get_error_state: no controller #{}", controller));
+    if (state == nullptr || state->struct_size < sizeof(Vecu_CanErrorState))
+      return refuse(s, VECU_E_PARAM, "can_get_error_state: no state to fill in");
+    return s.controllers[controller]->error_state(*state, s.last_error);
+  });
+}
+
+Vecu_Status can_request_recovery(Vecu_Host* host, std::uint32_t controller) {
+  return guarded(host, [&](HostState& s) {
+    if (controller >= s.controllers.size())
+      return refuse(s, VECU_E_PARAM, fmt::format("can_request_recovery: no controller #{}", controller));
+    return s.controllers[controller]->request_recovery(s.last_error);
+  });
+}
+
 Vecu_Status random_stream(Vecu_Host* host, const char* name, std::uint32_t* stream) {
   return guarded(host, [&](HostState& s) {
     if (!is_identifier(name) || stream == nullptr)
@@ -286,7 +304,9 @@ const Vecu_HostApi& host_api() noexcept {
                                     &random_stream,
                                     &random_u64,
                                     &random_uniform,
-                                    &random_normal};
+                                    &random_normal,
+                                    &can_get_error_state,
+                                    &can_request_recovery};
   return api;
 }
 

@@ -62,9 +62,10 @@ std::optional<std::string> check_descriptor(const Vecu_PluginApi* api, std::uint
     return fmt::format("descriptor struct_size is {} bytes, too small to hold an ABI version", api->struct_size);
   if (api->abi_version != host_abi_version)
     return fmt::format("ABI version mismatch: host has {}, plug-in has {}", host_abi_version, api->abi_version);
-  if (api->struct_size < sizeof(Vecu_PluginApi))
-    return fmt::format("descriptor struct_size is {} bytes; ABI version {} needs {}", api->struct_size,
-                       host_abi_version, sizeof(Vecu_PluginApi));
+  // A descriptor of an earlier SDK ends before the optional functions (abi.h): it is good.
+  if (api->struct_size < VECU_PLUGIN_API_SIZE_BASE)
+    return fmt::format("descriptor struct_size is {} bytes; ABI version {} needs {} at least", api->struct_size,
+                       host_abi_version, VECU_PLUGIN_API_SIZE_BASE);
   if (api->name == nullptr || *api->name == '\0') return std::string("descriptor has no name");
   if (api->version == nullptr) return std::string("descriptor has no version");
   for (const RequiredFunction& f : required_functions)

@@ -186,6 +186,8 @@ void read_can(const ConfigTable& entry, VecuConfig& c, std::vector<ConfigTable>&
     t.mark_used("selector_extended");
     s.fifo = t.choice("queue", {"priority", "fifo"}, 0) == 1;
     s.queue_size = get_u32(t, "queue_size", 1, 1'000'000, 32);
+    s.single_shot = t.get_or<bool>("single_shot", false);
+    s.recovery_on_request = t.choice("recovery", {"automatic", "on-request"}, 0) == 1;
     t.finish();
     c.can.push_back(std::move(s));
   }

@@ -47,5 +47,7 @@ double RandomStream::normal(double mean, double stddev) {
 
 Duration Application::now() const { return instance_->now(); }
 void Application::log(LogLevel level, std::string_view message) const { instance_->log(level, message); }
+CanControllerState Application::can_state(std::uint32_t controller) const { return instance_->can_state(controller); }
+void Application::request_can_recovery(std::uint32_t controller) { instance_->request_can_recovery(controller); }
 
 }  // namespace vecu

@@ -293,6 +293,30 @@ void Instance::tx_confirmation(std::uint32_t controller, const Vecu_CanFrame& fr
   com_.tx_confirmation(controller, frame);
 }
 
+void Instance::can_error_state_changed(std::uint32_t controller, const Vecu_CanErrorState& state, Duration /*time*/) {
+  if (controller >= can_.controller_count())
+    throw Error(VECU_E_PARAM, "can_error_state_changed: no controller #" + std::to_string(controller));
+  app_->on_can_state(controller, {static_cast<CanState>(state.state), state.transmit_errors, state.receive_errors});
+}
+
+CanControllerState Instance::can_state(std::uint32_t controller) const {
+  if (controller >= can_.controller_count())
+    throw Error(VECU_E_PARAM, "can_state: no controller #" + std::to_string(controller));
+  if (api_->struct_size < sizeof(Vecu_HostApi) || api_->can_get_error_state == nullptr)
+    throw Error(VECU_E_UNSUPPORTED, "can_state: the host does not report CAN controller states");
+  Vecu_CanErrorState s{sizeof(Vecu_CanErrorState), 0, 0, 0};
+  check(api_->can_get_error_state(host_, controller, &s), "can_state");
+  return {static_cast<CanState>(s.state), s.transmit_errors, s.receive_errors};
+}
+
+void Instance::request_can_recovery(std::uint32_t controller) {
+  if (controller >= can_.controller_count())
+    throw Error(VECU_E_PARAM, "request_can_recovery: no controller #" + std::to_string(controller));
+  if (api_->struct_size < sizeof(Vecu_HostApi) || api_->can_request_recovery == nullptr)
+    throw Error(VECU_E_UNSUPPORTED, "request_can_recovery: the host cannot recover CAN controllers");
+  check(api_->can_request_recovery(host_, controller), "request_can_recovery");
+}
+
 bool Instance::next_message(std::uint32_t controller, const Vecu_CanSelector& selector, Vecu_CanFrame& frame,
                             Duration& queued) {
   return can_.next_message(controller, selector, frame, queued);

@@ -66,6 +66,9 @@ class Instance {
   void run_task(std::uint32_t task);
   void rx_indication(std::uint32_t controller, const Vecu_CanFrame& frame, Duration time);
   void tx_confirmation(std::uint32_t controller, const Vecu_CanFrame& frame);
+  void can_error_state_changed(std::uint32_t controller, const Vecu_CanErrorState& state, Duration time);
+  CanControllerState can_state(std::uint32_t controller) const;
+  void request_can_recovery(std::uint32_t controller);
   bool next_message(std::uint32_t controller, const Vecu_CanSelector& selector, Vecu_CanFrame& frame, Duration& queued);
   void shutdown();
 

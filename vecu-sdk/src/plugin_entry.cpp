@@ -38,12 +38,13 @@ Vecu_Status create_with(Factory factory, const Vecu_HostApi* host_api, Vecu_Host
   Instance* instance = new (std::nothrow) Instance(host_api, host);
   if (instance == nullptr) return VECU_E_FAILED;
   *out = reinterpret_cast<Vecu_Instance*>(instance);
-  if (host_api == nullptr || host_api->struct_size < sizeof(Vecu_HostApi) ||
+  // A host of an earlier SDK has no CAN error state calls: the rest works with it.
+  if (host_api == nullptr || host_api->struct_size < VECU_HOST_API_SIZE_BASE ||
       host_api->abi_version != VECU_ABI_VERSION) {
     instance->set_error("the host's API table (ABI version " + std::to_string(host_api ? host_api->abi_version : 0) +
                         ", " + std::to_string(host_api ? host_api->struct_size : 0) +
                         " bytes) does not fit this plug-in (ABI version " + std::to_string(VECU_ABI_VERSION) + ", " +
-                        std::to_string(sizeof(Vecu_HostApi)) + " bytes)");
+                        std::to_string(VECU_HOST_API_SIZE_BASE) + " bytes at least)");
     return VECU_E_UNSUPPORTED;
   }
   return guarded(*out, [&](Instance& in) { in.create(factory); });
@@ -95,6 +96,12 @@ Vecu_Status entry_get_next_message(Vecu_Instance* instance, std::uint32_t contro
 
 Vecu_Status entry_shutdown(Vecu_Instance* instance) noexcept {
   return guarded(instance, [&](Instance& in) { in.shutdown(); });
+}
+
+Vecu_Status entry_can_error_state_changed(Vecu_Instance* instance, std::uint32_t controller,
+                                          const Vecu_CanErrorState* state, Vecu_TimeNs time) noexcept {
+  if (state == nullptr) return VECU_E_PARAM;
+  return guarded(instance, [&](Instance& in) { in.can_error_state_changed(controller, *state, from_abi(time)); });
 }
 
 const char* entry_last_error(Vecu_Instance* instance) noexcept {

@@ -1,10 +1,15 @@
 #include "vecusim/app/modules.hpp"
 
+#include <memory>
+
+#include "vecusim/bus/bus_faults.hpp"
 #include "vecusim/bus/scenario_section.hpp"
+#include "vecusim/fault_section.hpp"
 #include "vecusim/fmi/scenario_section.hpp"
 #include "vecusim/plants/basic_models.hpp"
 #include "vecusim/plants/models.hpp"
 #include "vecusim/restbus/bus_keys.hpp"
+#include "vecusim/signal_faults.hpp"
 #include "vecusim/vecu/dbc_com.hpp"
 #include "vecusim/vecu/scenario_section.hpp"
 
@@ -21,6 +26,12 @@ void register_modules(ScenarioBuilder& builder) {
                            BuildContext& ctx) { vecu::add_dbc_com(entry, declared, config, ctx.system); }}});
   // [fmi] (the interface of an exported FMU) and [[plant]] fmu = "..." (an imported one).
   fmi::register_sections(builder);
+  // [[fault]], last of all: a fault finds its target among the components of every other section.
+  auto faults = std::make_unique<FaultSection>();
+  register_signal_fault_kinds(*faults);
+  // The bus and vECU modules add their kinds here too.
+  bus::register_bus_fault_kinds(*faults);
+  builder.add_section(std::move(faults));
 }
 
 }  // namespace vecusim::app

@@ -56,6 +56,22 @@ void TraceRecorder::initialize(ComponentContext& ctx) {
   if (ctx.results() == nullptr) return;  // a run without result files (vecusim check, tests)
   for (trace::TraceFormat f : output_.formats) writers_.push_back(&files_->writer(f, *ctx.results(), {output_.start}));
   bus_->bus().add_observer(bus::FrameHandler::member<&TraceRecorder::on_frame>(this));
+  bus_->bus().medium().add_error_observer(bus::ErrorHandler::member<&TraceRecorder::on_error>(this));
+}
+
+// An error frame as the formats write one (an error frame record, no identifier or data), at
+// the end of the error frame, as frames are written at their end (so that the records of a
+// trace stay in time order across buses).
+void TraceRecorder::on_error(const bus::BusError& e) {
+  trace::TraceRecord r;
+  r.time = e.frame.end;
+  r.channel = output_.channel;
+  r.direction = trace::Direction::rx;
+  r.error_frame = true;
+  r.frame_duration = e.frame.end - e.flag_start;
+  r.bit_count = static_cast<std::uint32_t>(e.bits.total());
+  for (trace::TraceWriter* w : writers_) w->write(r);
+  ++records_;
 }
 
 void TraceRecorder::on_frame(const bus::Transmission& t) {

@@ -15,7 +15,9 @@
 // the vECU host vecu-*, the kernel signal-*): each registers a FaultBuilder, which reads the
 // entry's own keys, checks that what it selects exists (a fault that can never match is an
 // error at load time) and installs the fault on its target. The section runs after every
-// other section, so every component is there to be found.
+// other section, so every component is there to be found; ports and connections exist only
+// once every entry is built, so a builder that hits them checks and installs in a step it
+// gives to FaultSection::when_connected().
 //
 // What a run shows: every fault has a FaultRecord, which its implementation tells when it
 // fires; summary.json "faults" -> name -> kind, target, fired, first and last time.
@@ -26,6 +28,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vecusim/component.hpp"
 #include "vecusim/config.hpp"
@@ -51,6 +54,8 @@ class FaultRecord {
   const std::string& kind() const noexcept { return kind_; }
   /// What it hits, in words ("bus chassis, id 0x101").
   const std::string& target() const noexcept { return target_; }
+  /// For the kind's builder, which finds out what the entry selects after the record is made.
+  void set_target(std::string target) { target_ = std::move(target); }
 
   void fired(TimePoint t) noexcept {
     if (count_ == 0) first_ = t;
@@ -84,6 +89,7 @@ using FaultBuilder = std::function<void(const FaultEntry& entry, BuildContext& c
 /// The component that holds the run's FaultRecords and writes summary.json "faults".
 class FaultReport : public Component {
  public:
+  FaultReport() : Component("faults") {}
   std::string kind() const override { return "faults"; }
   void configure(ComponentContext& /*ctx*/) override {}
   void report(nlohmann::json& summary) const override;
@@ -104,6 +110,13 @@ class FaultSection : public SectionBuilder {
   std::string_view key() const override { return "fault"; }
   void begin(BuildContext& ctx) override;
   void build(const ConfigTable& entry, BuildContext& ctx) override;
+  /// Runs the steps given to when_connected(), in the order they were given.
+  void connect(BuildContext& ctx) override;
+
+  /// For a builder whose target exists only once the ports are declared and connected (a
+  /// signal): `step` runs in connect(), after every other section's. An error it throws is
+  /// reported with those of the other faults.
+  void when_connected(std::function<void(BuildContext& ctx)> step);
 
  private:
   struct Kind {
@@ -111,7 +124,9 @@ class FaultSection : public SectionBuilder {
     FaultBuilder builder;
   };
   std::map<std::string, Kind, std::less<>> kinds_;
-  FaultReport* report_ = nullptr;  // made by the first entry of a build
+  FaultReport* report_ = nullptr;                                  // made by the first entry of a build
+  std::map<std::string, toml::source_region, std::less<>> names_;  // where each fault of this build is named
+  std::vector<std::function<void(BuildContext&)>> connected_;
 };
 
 }  // namespace vecusim

@@ -13,6 +13,11 @@
 //
 // Types are double ("real"), int64 ("integer") and bool ("boolean"); a connection joins two
 // ports of the same type.
+//
+// A connection may carry filters that change what its input receives (a signal fault,
+// vecusim/signal_faults.hpp). They are kept apart from the plain connections, so that a
+// store without filters copies as it always did, and one with filters pays for them only
+// under Gauss-Seidel, one test per connection of each write.
 #pragma once
 
 #include <bit>
@@ -20,6 +25,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -83,6 +89,15 @@ struct PortInfo {
 
 enum class Coupling : std::uint8_t { jacobi, gauss_seidel };
 
+/// Changes what one connection delivers to its input.
+class ConnectionFilter {
+ public:
+  virtual ~ConnectionFilter() = default;
+  /// The bits the input gets when its source holds `bits`. Called at every delivery: at
+  /// each commit, and under Gauss-Seidel also at each write of the source.
+  virtual std::uint64_t deliver(std::uint64_t bits) noexcept = 0;
+};
+
 class SignalStore {
  public:
   explicit SignalStore(Coupling coupling = Coupling::jacobi) : coupling_(coupling) {}
@@ -119,19 +134,29 @@ class SignalStore {
   };
   const std::vector<Connection>& connections() const noexcept { return connections_; }
 
-  /// Macro-step boundary: under Jacobi, copies every output into its inputs.
+  /// Puts `filter` on the connection into `input`, after the filters there already (each
+  /// gets what the one before it delivers). Throws vecusim::Error (bad_scenario) for an
+  /// input without a source.
+  void add_filter(SignalId input, std::unique_ptr<ConnectionFilter> filter);
+
+  /// Macro-step boundary: under Jacobi, copies every output into its inputs. A filtered
+  /// connection delivers again here under either coupling, so that a filter that changes
+  /// with time takes effect at the boundary even when its source does not write then.
   void commit() noexcept {
     if (coupling_ == Coupling::jacobi)
       for (const Connection& c : connections_) values_[c.to.index] = values_[c.from.index];
+    if (!filtered_.empty()) [[unlikely]]
+      deliver_filtered();
   }
 
   std::uint64_t bits(SignalId id) const noexcept { return values_[id.index]; }
   void write_bits(SignalId id, std::uint64_t bits) noexcept {
     values_[id.index] = bits;
     if (coupling_ == Coupling::gauss_seidel) {
-      if (fanout_stale_) [[unlikely]]
-        rebuild_fanout();
-      propagate(id.index);
+      if (fanout_state_ != FanoutState::plain) [[unlikely]]
+        propagate_filtered(id.index);
+      else
+        propagate(id.index);
     }
   }
   template <SignalValue T>
@@ -147,9 +172,25 @@ class SignalStore {
   std::span<const std::uint64_t> all_bits() const noexcept { return values_; }
 
  private:
+  // A fan-out entry with this bit set is an index into filtered_, not a slot.
+  static constexpr std::uint32_t filtered_bit = 1u << 31;
+  struct Filtered {
+    std::uint32_t from;
+    std::uint32_t to;
+    std::vector<std::unique_ptr<ConnectionFilter>> chain;
+  };
+
+  // What the fan-out needs before a write can use it: nothing (plain), a rebuild (stale),
+  // or a test of each entry, because some are filtered. One test per write, as before
+  // filters, for a store without them.
+  enum class FanoutState : std::uint8_t { plain, stale, filtered };
+
   void propagate(std::uint32_t from) noexcept {
     for (std::uint32_t i = fanout_begin_[from]; i < fanout_begin_[from + 1]; ++i) values_[fanout_[i]] = values_[from];
   }
+  void propagate_filtered(std::uint32_t from) noexcept;  // rebuilds a stale fan-out first
+  void deliver(const Filtered& f) noexcept;
+  void deliver_filtered() noexcept;
   void rebuild_fanout();
 
   Coupling coupling_;
@@ -162,7 +203,8 @@ class SignalStore {
   // ports and connections costs O(n), not O(n^2).
   std::vector<std::uint32_t> fanout_begin_;
   std::vector<std::uint32_t> fanout_;
-  bool fanout_stale_ = true;
+  FanoutState fanout_state_ = FanoutState::stale;
+  std::vector<Filtered> filtered_;  // one per filtered connection, in the order of their first filter
   std::map<std::string, std::uint32_t, std::less<>> index_;  // name -> port; unconnectable names -> UINT32_MAX
   std::vector<std::pair<std::string, std::string>> unconnectable_;
 };

@@ -33,7 +33,7 @@ namespace vecusim {
 class TraceHash {
  public:
   /// What kind of item is added; the tag is hashed before the item.
-  enum class Tag : std::uint8_t { samples = 1, can_frame = 2, event = 3 };
+  enum class Tag : std::uint8_t { samples = 1, can_frame = 2, event = 3, can_error = 4 };
 
   TraceHash();
   ~TraceHash();

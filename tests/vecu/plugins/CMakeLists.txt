@@ -4,7 +4,8 @@
 set(VECU_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
 set(test_plugin_dir ${CMAKE_CURRENT_BINARY_DIR})
 
-foreach(plugin counter_vecu task_order_vecu throwing_vecu com_probe two_rates misbehaving_vecu load_marker_vecu)
+foreach(plugin counter_vecu task_order_vecu throwing_vecu com_probe two_rates misbehaving_vecu load_marker_vecu
+               can_state_vecu)
   vecu_add_plugin(vecu_test_${plugin} SOURCES ${plugin}.cpp OUTPUT_NAME ${plugin} OUTPUT_DIRECTORY ${test_plugin_dir})
   target_link_libraries(vecu_test_${plugin} PRIVATE vecusim_warnings)
 endforeach()

@@ -106,7 +106,7 @@ static const Vecu_PluginApi descriptor = {
 #endif
     broken_task, /* end_task */
     broken_task, /* run_task */
-    broken_frame, broken_frame,  broken_next,    broken_shutdown, broken_last_error};
+    broken_frame, broken_frame,  broken_next,    broken_shutdown, broken_last_error, NULL};
 
 #ifdef BROKEN_NO_ENTRY
 VECU_EXTERN_C VECU_EXPORT const Vecu_PluginApi* Vecu_GetPluginDescriptor(uint32_t host_abi_version);

@@ -100,10 +100,24 @@ static const char* gc_last_error(Vecu_Instance* instance) {
   return message;
 }
 
-static const Vecu_PluginApi descriptor = {
-    sizeof(Vecu_PluginApi), VECU_ABI_VERSION, "global_counter", "1.0.0",  gc_create, gc_destroy, gc_init,
-    gc_start_task,          gc_end_task,      gc_run_task,      gc_frame, gc_frame,  gc_next,    gc_shutdown,
-    gc_last_error};
+/* Its descriptor ends where a plug-in of an earlier SDK's ends, before the optional functions
+ * (abi.h): the host must take it as it is. */
+static const Vecu_PluginApi descriptor = {VECU_PLUGIN_API_SIZE_BASE,
+                                          VECU_ABI_VERSION,
+                                          "global_counter",
+                                          "1.0.0",
+                                          gc_create,
+                                          gc_destroy,
+                                          gc_init,
+                                          gc_start_task,
+                                          gc_end_task,
+                                          gc_run_task,
+                                          gc_frame,
+                                          gc_frame,
+                                          gc_next,
+                                          gc_shutdown,
+                                          gc_last_error,
+                                          NULL};
 
 const Vecu_PluginApi* Vecu_GetPluginApi(uint32_t host_abi_version) {
   (void)host_abi_version;

@@ -35,6 +35,7 @@
 #ifndef VECU_ABI_H
 #define VECU_ABI_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
@@ -282,6 +283,19 @@ typedef struct Vecu_InitArgs {
   const Vecu_ComSignal* signals;
 } Vecu_InitArgs;
 
+/* ---- CAN controller error states (ISO 11898-1 fault confinement) ------------------------ */
+
+#define VECU_CAN_ERROR_ACTIVE 0u
+#define VECU_CAN_ERROR_PASSIVE 1u
+#define VECU_CAN_BUS_OFF 2u
+
+typedef struct Vecu_CanErrorState {
+  uint32_t struct_size;
+  uint32_t state;           /* VECU_CAN_ERROR_ACTIVE, VECU_CAN_ERROR_PASSIVE or VECU_CAN_BUS_OFF */
+  uint32_t transmit_errors; /* TEC */
+  uint32_t receive_errors;  /* REC */
+} Vecu_CanErrorState;
+
 /* ---- what the host offers --------------------------------------------------------------- */
 
 typedef struct Vecu_HostApi {
@@ -326,7 +340,17 @@ typedef struct Vecu_HostApi {
   uint64_t (*random_u64)(Vecu_Host* host, uint32_t stream);
   double (*random_uniform)(Vecu_Host* host, uint32_t stream); /* [0, 1) */
   double (*random_normal)(Vecu_Host* host, uint32_t stream, double mean, double stddev);
+
+  /* From here on only when struct_size says so (a host of an earlier SDK ends above).
+   * The CAN controller's error state and counters now; after bus-off with recovery
+   * "on-request", can_request_recovery lets the controller start counting its 128 sequences
+   * of 11 recessive bits (no effect in any other state). */
+  Vecu_Status (*can_get_error_state)(Vecu_Host* host, uint32_t controller, Vecu_CanErrorState* state);
+  Vecu_Status (*can_request_recovery)(Vecu_Host* host, uint32_t controller);
 } Vecu_HostApi;
+
+/* The struct_size of the host API of an earlier SDK, without the CAN error state calls. */
+#define VECU_HOST_API_SIZE_BASE offsetof(Vecu_HostApi, can_get_error_state)
 
 /* ---- what the plug-in offers ------------------------------------------------------------ */
 
@@ -360,7 +384,17 @@ typedef struct Vecu_PluginApi {
   Vecu_Status (*shutdown)(Vecu_Instance* instance);
   /* The message of the last failure; never null. Valid until the next call on the instance. */
   const char* (*last_error)(Vecu_Instance* instance);
+
+  /* From here on only when struct_size says so (a plug-in of an earlier SDK ends above); may
+   * be null. The controller's error state changed (error-passive, bus-off, error-active
+   * again), as CanIf_ControllerBusOff / CanSM hear it on an AUTOSAR ECU; `time` is the end
+   * of the frame or error frame that changed it. */
+  Vecu_Status (*can_error_state_changed)(Vecu_Instance* instance, uint32_t controller, const Vecu_CanErrorState* state,
+                                         Vecu_TimeNs time);
 } Vecu_PluginApi;
+
+/* The struct_size of the descriptor of an earlier SDK, without can_error_state_changed. */
+#define VECU_PLUGIN_API_SIZE_BASE offsetof(Vecu_PluginApi, can_error_state_changed)
 
 /* The entry symbol. Returns the descriptor (static, never freed), or null when the plug-in
  * cannot serve a host of `host_abi_version`. */

@@ -61,6 +61,14 @@ class Context {
   detail::Instance* instance_;
 };
 
+/// A CAN controller's error state (ISO 11898-1 fault confinement) and its counters.
+enum class CanState : std::uint32_t { error_active = 0, error_passive = 1, bus_off = 2 };
+struct CanControllerState {
+  CanState state = CanState::error_active;
+  std::uint32_t transmit_errors = 0;  ///< TEC
+  std::uint32_t receive_errors = 0;   ///< REC
+};
+
 class Application {
  public:
   explicit Application(Context& context) noexcept : instance_(context.instance_) {}
@@ -78,6 +86,10 @@ class Application {
   virtual void on_rx_indication(std::string_view /*pdu*/) {}
   virtual void on_tx_confirmation(std::string_view /*pdu*/) {}
   virtual void on_rx_timeout(std::string_view /*pdu*/) {}
+  /// CanIf: controller `controller` (the vECU's [[vecu.can]] entries, in order) changed its
+  /// error state (error-passive, bus-off, error-active again); while it is bus-off its frames
+  /// wait, and Com's deadline monitoring on the receivers' side sees them missing.
+  virtual void on_can_state(std::uint32_t /*controller*/, const CanControllerState& /*state*/) {}
 
   /// The SDK's bookkeeping for this application; members use it to declare themselves.
   detail::Instance& instance() const noexcept { return *instance_; }
@@ -87,6 +99,12 @@ class Application {
   Duration now() const;
   /// A log line: observable (it goes into the run's trace hash) and shown in summary.json.
   void log(LogLevel level, std::string_view message) const;
+  /// The controller's error state and counters now. Throws vecu::Error for a controller
+  /// that does not exist or a host that does not report them.
+  CanControllerState can_state(std::uint32_t controller) const;
+  /// After bus-off with `recovery = "on-request"`: start the recovery (128 x 11 recessive
+  /// bits from now). No effect in any other state.
+  void request_can_recovery(std::uint32_t controller);
 
  private:
   detail::Instance* instance_;

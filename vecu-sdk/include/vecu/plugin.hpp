@@ -30,6 +30,8 @@ Vecu_Status entry_get_next_message(Vecu_Instance* instance, std::uint32_t contro
                                    Vecu_CanFrame* frame, Vecu_TimeNs* queued, std::uint32_t* available) noexcept;
 Vecu_Status entry_shutdown(Vecu_Instance* instance) noexcept;
 const char* entry_last_error(Vecu_Instance* instance) noexcept;
+Vecu_Status entry_can_error_state_changed(Vecu_Instance* instance, std::uint32_t controller,
+                                          const Vecu_CanErrorState* state, Vecu_TimeNs time) noexcept;
 
 template <class App>
 Vecu_Status create(const Vecu_HostApi* host_api, Vecu_Host* host, Vecu_Instance** out) noexcept {
@@ -53,7 +55,8 @@ constexpr Vecu_PluginApi descriptor(const char* name, const char* version) noexc
                         &entry_tx_confirmation,
                         &entry_get_next_message,
                         &entry_shutdown,
-                        &entry_last_error};
+                        &entry_last_error,
+                        &entry_can_error_state_changed};
 }
 
 }  // namespace vecu::detail

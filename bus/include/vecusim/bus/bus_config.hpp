@@ -20,6 +20,10 @@ struct BusConfig {
   BitRates rates;
   StuffingMode stuffing = StuffingMode::exact;
   BusTiming timing = BusTiming::exact;
+  /// Every frame is acknowledged even when no other node is there to do it (a test set-up
+  /// with one sender and a logger that listens only). Off: a lone sender gets an ACK error
+  /// on every attempt, as on a real bus.
+  bool ideal_acknowledge = false;
   /// Ideal timing: the most frames one instant may carry before the bus reports a livelock.
   std::uint64_t ideal_burst_limit = 1'000'000;
 };

@@ -52,6 +52,7 @@ struct DeclaredMessage {
   PeriodicMessage message;
 };
 
+class BusFaults;
 class FrameLog;
 class FrameLogFile;
 
@@ -79,6 +80,9 @@ class CanBusComponent : public Component {
   /// this for all its buses; without it each bus would open the file itself).
   void share_frame_log(CanBusComponent& first);
 
+  /// The bus's injected faults ([[fault]] kinds of bus_faults.hpp), made on first use.
+  BusFaults& faults();
+
   void declare_periodic(std::string sender, PeriodicMessage message);
   /// Every periodic message of the bus: periodic traffic nodes and declared ones.
   std::vector<DeclaredMessage> periodic_messages() const;
@@ -96,6 +100,7 @@ class CanBusComponent : public Component {
   std::vector<DeclaredMessage> declared_;
   std::shared_ptr<FrameLogFile> file_;
   std::unique_ptr<FrameLog> log_;
+  std::unique_ptr<BusFaults> faults_;
   TimePoint end_{};
 };
 

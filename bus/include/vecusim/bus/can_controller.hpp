@@ -13,10 +13,11 @@
 // medium when the node wins (transmit), when it asks the driver layer's source (ask_source,
 // load_buffer) and when the frame ended (confirmed).
 //
-// Fault confinement (ISO 11898-1, clause 12: transmit and receive error counters, the
-// error-active / error-passive / bus-off states) is modelled in fault_confinement.hpp and
-// error_frame.hpp, but not yet used by the medium, which never fails a frame; the per-node
-// FaultConfinement belongs here, beside the transmit state it gates.
+// Error handling (bus/README.md, "Error handling"): the controller keeps the node's fault
+// confinement (fault_confinement.hpp), which the medium drives. A frame destroyed by an error
+// comes back (retransmit()) and is offered again, ahead of the queue when its priority says
+// so; a single-shot controller drops it instead. While the node is bus-off, suspends
+// transmission or is off the bus (a fault), it offers nothing (hold()); the frames wait.
 #pragma once
 
 #include <cstdint>
@@ -32,7 +33,8 @@ class CanController {
   /// The controller of node `index` on `medium`, sending from `queue` (functional and
   /// protocol layer) or from `source` (driver layer).
   CanController(Medium& medium, NodeIndex index, Layer layer, TransmitQueue& queue, FrameSource source,
-                MessageSelector selector) noexcept;
+                MessageSelector selector, bool single_shot = false,
+                BusOffRecovery recovery = BusOffRecovery::automatic) noexcept;
   CanController(const CanController&) = delete;
   CanController& operator=(const CanController&) = delete;
 
@@ -63,11 +65,32 @@ class CanController {
   /// The frame it sent ended: counted, and a driver-layer source is asked for the next.
   void confirmed();
 
+  // ---- error handling, from the medium ----
+  FaultConfinement& confinement() noexcept { return confinement_; }
+  const FaultConfinement& confinement() const noexcept { return confinement_; }
+  bool single_shot() const noexcept { return single_shot_; }
+  /// The frame it sent was destroyed: offered again (`t` as it went on the wire, attempts
+  /// included), or dropped by a single-shot controller (then false).
+  bool retransmit(const Transmission& t) noexcept;
+  /// Single shot: the candidate lost an arbitration and is dropped.
+  void drop_candidate() noexcept;
+  /// Why the controller offers nothing for now; reasons add up.
+  enum Hold : std::uint8_t { bus_off = 1, suspended = 2, off_bus = 4 };
+  void hold(Hold reason) noexcept;
+  void release(Hold reason);
+  bool held(Hold reason) const noexcept { return (hold_ & reason) != 0; }
+  /// Frames dropped unsent by single shot.
+  std::uint64_t frames_abandoned() const noexcept { return abandoned_; }
+
  private:
   QueuedFrame* best_frame() noexcept {
+    if (special_ != 0) [[unlikely]]
+      return special_frame();
     if (driver_) return buffer_full_ ? &buffer_ : nullptr;
     return queue_->empty() ? nullptr : &queue_->front();
   }
+  QueuedFrame* special_frame() noexcept;  // held, or a frame to retransmit
+  void update_special() noexcept { special_ = static_cast<std::uint8_t>(hold_ | (retry_full_ ? 0x80 : 0)); }
   // `after_win`: this node just won (its entry is the arbitration tree's top).
   void offer(QueuedFrame* frame, bool after_win = false) noexcept;
   void refresh_candidate() noexcept;
@@ -86,6 +109,14 @@ class CanController {
   FrameSource source_;
   MessageSelector selector_;
   std::uint64_t sent_ = 0;
+  // Error handling
+  std::uint8_t special_ = 0;  // hold_ | retry_full_: the one test of best_frame()
+  std::uint8_t hold_ = 0;
+  bool retry_full_ = false;  // functional and protocol layer: retry_ holds a destroyed frame
+  bool single_shot_ = false;
+  QueuedFrame retry_;
+  std::uint64_t abandoned_ = 0;
+  FaultConfinement confinement_;
 };
 
 }  // namespace vecusim::bus

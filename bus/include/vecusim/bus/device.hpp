@@ -32,6 +32,7 @@
 
 #include "vecusim/bus/bit_timing.hpp"
 #include "vecusim/bus/can_frame.hpp"
+#include "vecusim/bus/fault_confinement.hpp"
 #include "vecusim/bus/transmit_queue.hpp"
 #include "vecusim/time.hpp"
 
@@ -145,6 +146,26 @@ struct FrameSource {
   }
 };
 
+/// A controller's error state changed (fault_confinement.hpp), or it recovered from bus-off:
+/// the new state and the counters then.
+struct ErrorStateChange {
+  ErrorState state = ErrorState::active;
+  int transmit_errors = 0;
+  int receive_errors = 0;
+  TimePoint time{};
+};
+struct ErrorStateHandler {
+  void (*function)(void* context, const ErrorStateChange& change) = nullptr;
+  void* context = nullptr;
+
+  explicit operator bool() const noexcept { return function != nullptr; }
+  void operator()(const ErrorStateChange& c) const { function(context, c); }
+  template <auto Method, class T>
+  static ErrorStateHandler member(T* object) noexcept {
+    return {[](void* c, const ErrorStateChange& e) { (static_cast<T*>(c)->*Method)(e); }, object};
+  }
+};
+
 struct DeviceOptions {
   Layer layer = Layer::protocol;
   std::vector<AcceptanceFilter> filters;  ///< empty: accept everything
@@ -156,6 +177,12 @@ struct DeviceOptions {
   bool brs = false;                       ///< functional layer: with bit rate switch
   FrameSource source;                     ///< driver layer (required)
   MessageSelector selector;               ///< driver layer
+  /// Error handling of its controller (bus/README.md, "Error handling"): no automatic
+  /// retransmission (a frame that loses arbitration or is destroyed is dropped), how it
+  /// leaves bus-off, and who hears of its error state changes.
+  bool single_shot = false;
+  BusOffRecovery recovery = BusOffRecovery::automatic;
+  ErrorStateHandler on_error_state;
 };
 
 }  // namespace vecusim::bus

@@ -22,6 +22,13 @@
 // arbitration phase of that instant, one frame after another in arbitration order; frames
 // queued by receivers during that burst join it.
 //
+// Errors (bus/README.md, "Error handling"): with a DisturbanceSource installed, a node that
+// might not be acknowledged (fewer than two nodes, or nodes off the bus or bus-off), or
+// single-shot controllers, every frame goes through check_frame() at its SOF: it may end in
+// an error frame at its exact time (error_frame.hpp), after which the nodes' fault
+// confinement is updated, the error observers and the trace hash see it, and the sender
+// retransmits. Without any of these, nothing of it runs: one test per frame.
+//
 // Costs per frame: arbitration O(log n) in the nodes (a winner tree, updated only when a
 // controller's candidate changes), delivery linear in the devices that accept the
 // identifier (detail/receiver_lists.hpp), no allocation in steady state, no string lookup,
@@ -29,21 +36,25 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "vecusim/bus/arbitration.hpp"
 #include "vecusim/bus/bit_timing.hpp"
 #include "vecusim/bus/bus_config.hpp"
+#include "vecusim/bus/bus_error.hpp"
 #include "vecusim/bus/detail/arbitration_tree.hpp"
 #include "vecusim/bus/detail/receiver_lists.hpp"
 #include "vecusim/bus/device.hpp"
+#include "vecusim/bus/disturbance.hpp"
 #include "vecusim/kernel.hpp"
 
 namespace vecusim::bus {
 namespace detail {
 struct ClassicalCounters;
-}
+struct MediumErrors;
+}  // namespace detail
 
 class BusStatistics;
 class NetworkInterface;
@@ -53,6 +64,7 @@ class Medium {
   /// Throws vecusim::Error (bad_value) for a bit rate of 0 or a data bit rate on a
   /// classical bus. `statistics` counts every frame that ends.
   Medium(BusConfig config, BusStatistics& statistics);
+  ~Medium();
   Medium(const Medium&) = delete;
   Medium& operator=(const Medium&) = delete;
 
@@ -77,6 +89,18 @@ class Medium {
 
   /// Called for every frame that ends, before receivers and sender (frame logs, traces).
   void add_observer(FrameHandler observer) { observers_.push_back(observer); }
+  /// Called for every error frame, at its end, before the nodes hear of state changes.
+  void add_error_observer(ErrorHandler observer) { error_observers_.push_back(observer); }
+
+  // ---- error handling (error_handling.cpp) ----
+  /// Asked at the SOF of every frame from now on (exact timing only).
+  void set_disturbance(DisturbanceSource source);
+  /// The node leaves the bus (it neither sends, receives nor acknowledges) or comes back.
+  void set_off_bus(NodeIndex node, bool off);
+  /// See NetworkInterface::request_recovery().
+  void request_recovery(NodeIndex node);
+  /// Errors so far (all zero while no frame could fail).
+  const BusErrorCounts& error_counts() const noexcept;
 
   /// A frame's bits on the wire with this bus's stuffing mode, and how long they take.
   FrameBits bits_of(const CanFrame& frame) const noexcept;
@@ -114,9 +138,24 @@ class Medium {
   void start_frame();
   void schedule_frame_end();
   void on_frame_end();
-  bool end_frame();                      // true if the next frame went on the wire at once
-  void run_frames();                     // ends the frame on the wire and the ones after it, in place or by event
-  void complete(const Transmission& t);  // statistics, trace, observers, receivers, sender (frame_end.cpp)
+  bool end_frame();   // true if the next frame went on the wire at once
+  void run_frames();  // ends the frame on the wire and the ones after it, in place or by event
+  // statistics, trace, observers, receivers (but those `excluded`, if given), sender (frame_end.cpp)
+  void complete(const Transmission& t, const std::uint8_t* excluded = nullptr);
+  // Error handling (error_handling.cpp)
+  detail::MediumErrors& errors();
+  void update_checks() noexcept;
+  void check_frame();
+  void finish_checked_frame();
+  void finish_error_frame();
+  void finish_good_frame();
+  void change_state(std::uint32_t node, ErrorState state);
+  void suspend(std::uint32_t node);
+  void on_suspend_end();
+  void count_recovery_until(TimePoint sof);
+  void schedule_recovery();
+  void on_recovery_due();
+  void on_delayed_delivery();
 
   BusConfig config_;
   BusStatistics* statistics_;
@@ -140,6 +179,13 @@ class Medium {
   std::uint64_t arbitrations_ = 0;
   detail::ReceiverLists receivers_;
   std::vector<FrameHandler> observers_;
+  // Error handling: made when first needed; `checks_` says that frames go through
+  // check_frame(), `checked_` that the frame on the wire did.
+  std::unique_ptr<detail::MediumErrors> errors_;
+  bool checks_ = false;
+  bool checked_ = false;
+  DisturbanceSource disturbance_;
+  std::vector<ErrorHandler> error_observers_;
 };
 
 }  // namespace vecusim::bus

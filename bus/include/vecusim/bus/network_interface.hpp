@@ -64,6 +64,14 @@ class NetworkInterface {
   /// Whether the device's acceptance filters take frames with identifier `id`.
   bool accepts(CanId id) const noexcept;
 
+  /// The controller's error state and counters (fault_confinement.hpp).
+  ErrorState error_state() const noexcept { return controller_.confinement().state(); }
+  int transmit_error_count() const noexcept { return controller_.confinement().transmit_error_count(); }
+  int receive_error_count() const noexcept { return controller_.confinement().receive_error_count(); }
+  /// Bus-off with BusOffRecovery::on_request: the controller may start its recovery (the
+  /// 128 sequences of 11 recessive bits count from now). No effect otherwise.
+  void request_recovery();
+
   const TransmitQueue& queue() const noexcept { return queue_; }
   /// The MAC. The medium drives it; a device has no reason to call it.
   CanController& controller() noexcept { return controller_; }

@@ -8,6 +8,7 @@
 //   data_bitrate = 2_000_000    # can-fd only; default: bitrate
 //   stuffing = "exact"          # "exact", "worst-case" or "none"
 //   timing = "exact"            # "exact" or "ideal" (zero-delay bus)
+//   ideal_ack = false           # acknowledge every frame, also of a sender alone on the bus
 //   frames_csv = true           # lines in can_frames.csv
 //   stop_after_frames = 1000    # optional: end the run after this many frames
 //     [[bus.node]]              # a traffic generator node

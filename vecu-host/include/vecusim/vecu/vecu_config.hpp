@@ -52,6 +52,8 @@ struct CanControllerSettings {
   bool selector_extended = false;
   bool fifo = false;  ///< queue order: FIFO instead of priority
   std::uint32_t queue_size = 32;
+  bool single_shot = false;          ///< no automatic retransmission (bus/README.md, "Error handling")
+  bool recovery_on_request = false;  ///< bus-off recovery only when the plug-in asks for it
 };
 
 struct ComSignalSettings {

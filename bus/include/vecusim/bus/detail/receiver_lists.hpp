@@ -30,6 +30,13 @@ class ReceiverLists {
   /// `slot` is the identifier's slot (BusStatistics::slot). A callback that throws ends the
   /// delivery.
   void deliver(std::uint32_t slot, const Transmission& t, const std::vector<NetworkInterface*>& nodes) {
+    deliver_unless(slot, t, nodes, [](std::uint32_t) { return false; });
+  }
+  /// deliver() but for the devices whose node index `skip` says true (off the bus, a frame
+  /// lost or delayed for them by a disturbance).
+  template <class Skip>
+  void deliver_unless(std::uint32_t slot, const Transmission& t, const std::vector<NetworkInterface*>& nodes,
+                      Skip&& skip) {
     if (slot >= route_count_) [[unlikely]]
       add_routes(slot);
     Route& route = routes_[slot];
@@ -45,10 +52,11 @@ class ReceiverLists {
     // Nothing moves calls_ until the delivery is over: the calls are walked by pointer, not
     // looked up in the vector again after every call.
     Call* const calls = calls_.data();
-    for (Call* c = calls + begin; c != calls + sender_begin; ++c) call(*c, t);
-    for (Call* c = calls + sender_end; c != calls + end; ++c) call(*c, t);
+    for (Call* c = calls + begin; c != calls + sender_begin; ++c)
+      if (!skip(c->node)) call(*c, t);
+    for (Call* c = calls + sender_end; c != calls + end; ++c)
+      if (!skip(c->node)) call(*c, t);
   }
-
   /// Frames the device received since it attached.
   std::uint64_t receptions(NodeIndex node) const noexcept;
 

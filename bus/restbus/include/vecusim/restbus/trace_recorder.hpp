@@ -30,6 +30,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "vecusim/bus/bus_error.hpp"
 #include "vecusim/bus/can_bus_component.hpp"
 #include "vecusim/component.hpp"
 #include "vecusim/trace/writer.hpp"
@@ -92,6 +93,7 @@ class TraceRecorder final : public Component {
 
  private:
   void on_frame(const bus::Transmission& t);
+  void on_error(const bus::BusError& e);
 
   TraceOutput output_;
   bus::CanBusComponent* bus_;
