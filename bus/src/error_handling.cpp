@@ -44,7 +44,10 @@ static_assert(error_delimiter_bits + intermission_bits == FaultConfinement::reco
 }  // namespace
 
 detail::MediumErrors& Medium::errors() {
-  if (!errors_) errors_ = std::make_unique<detail::MediumErrors>();
+  if (!errors_) {
+    errors_ = std::make_unique<detail::MediumErrors>();
+    errors_->recessive_tail = bits_duration(recessive_tail_bits, config_.rates.nominal);
+  }
   if (errors_->states.size() != nodes_.size()) errors_->resize(nodes_.size());
   return *errors_;
 }
@@ -63,7 +66,15 @@ void Medium::set_disturbance(DisturbanceSource source) {
 void Medium::set_off_bus(NodeIndex node, bool off) {
   detail::MediumErrors& e = errors();
   checks_ = true;
+  if ((e.off_bus[node.value] != 0) == off) return;
   e.off_bus[node.value] = off ? 1 : 0;
+  const bool active = nodes_[node.value]->controller().confinement().state() == ErrorState::active;
+  if (active) off ? ++e.not_plain : --e.not_plain;
+  off ? ++e.off_bus_count : --e.off_bus_count;
+  if (e.not_plain == 0) {
+    std::fill(e.states.begin(), e.states.end(), ErrorState::active);
+    std::fill(e.present.begin(), e.present.end(), std::uint8_t{1});
+  }
   CanController& c = nodes_[node.value]->controller();
   if (off)
     c.hold(CanController::off_bus);
@@ -94,10 +105,15 @@ void Medium::check_frame() {
     if (i != sender && c.candidate() != nullptr) c.drop_candidate();
   }
   bool acknowledged = config_.ideal_acknowledge;
-  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
-    e.states[i] = nodes_[i]->controller().confinement().state();
-    e.present[i] = e.off_bus[i] == 0 && e.states[i] != ErrorState::bus_off;
-    if (i != sender && e.present[i]) acknowledged = true;
+  if (e.not_plain == 0) {
+    // Every node error-active and on the bus: the arrays say so already (see below).
+    acknowledged = acknowledged || nodes_.size() >= 2;
+  } else {
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+      e.states[i] = nodes_[i]->controller().confinement().state();
+      e.present[i] = e.off_bus[i] == 0 && e.states[i] != ErrorState::bus_off;
+      if (i != sender && e.present[i]) acknowledged = true;
+    }
   }
   e.disturbance = {};
   if (disturbance_) disturbance_.function(disturbance_.context, in_flight_, e.disturbance);
@@ -131,30 +147,38 @@ void Medium::finish_good_frame() {
   detail::MediumErrors& e = *errors_;
   const std::uint32_t sender = in_flight_.sender.value;
   const Disturbance& d = e.disturbance;
-  e.recessive_since = in_flight_.end - bits_duration(recessive_tail_bits, config_.rates.nominal);
+  e.recessive_since = in_flight_.end - e.recessive_tail;
 
   // Fault confinement: rules g and h, and a) for an error-passive receiver's own error.
   const std::uint32_t silent = e.silent ? d.receiver.value : UINT32_MAX;
-  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
-    if (!e.present[i]) continue;
-    FaultConfinement& fc = nodes_[i]->controller().confinement();
-    const ErrorState before = fc.state();
-    if (i == sender) {
-      if (fc.transmit_error_count() > 0) fc.transmission_succeeded();
-    } else if (i == silent) {
-      fc.receiver_detected_error();
-    } else if (fc.receive_error_count() > 0) {
-      fc.reception_succeeded();
+  if (e.counting || e.silent) {
+    bool counting = false;
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+      if (!e.present[i]) continue;
+      FaultConfinement& fc = nodes_[i]->controller().confinement();
+      const ErrorState before = fc.state();
+      if (i == sender) {
+        if (fc.transmit_error_count() > 0) fc.transmission_succeeded();
+      } else if (i == silent) {
+        fc.receiver_detected_error();
+      } else if (fc.receive_error_count() > 0) {
+        fc.reception_succeeded();
+      }
+      if (fc.state() != before) change_state(i, before, fc.state());
+      counting = counting || fc.transmit_error_count() > 0 || fc.receive_error_count() > 0;
     }
-    if (fc.state() != before) change_state(i, fc.state());
+    // A node off the bus or bus-off keeps its counters: they count again when it is back.
+    e.counting = counting || e.not_plain > 0;
   }
   if (e.silent) ++e.counts.silent_errors;
 
   // Who does not get it.
   bool any_excluded = false;
-  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
-    e.excluded[i] = e.off_bus[i];
-    any_excluded = any_excluded || e.off_bus[i] != 0;
+  if (e.off_bus_count > 0 || e.silent || d.kind == Disturbance::Kind::drop || d.kind == Disturbance::Kind::delay) {
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+      e.excluded[i] = e.off_bus[i];
+      any_excluded = any_excluded || e.off_bus[i] != 0;
+    }
   }
   if (e.silent) {
     e.excluded[silent] = 1;
@@ -206,6 +230,7 @@ void Medium::finish_error_frame() {
 
   ++e.counts.error_frames;
   ++e.counts.by_kind[static_cast<int>(o.kind)];
+  e.counting = true;
 
   // Fault confinement: rules a to f for every node that took part.
   for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
@@ -223,7 +248,7 @@ void Medium::finish_error_frame() {
       fc.receiver_detected_error();
       fc.dominant_bits_after_own_flag(n.view.dominant_bits_after_flag, NodeRole::receiver);
     }
-    if (fc.state() != before) change_state(i, fc.state());
+    if (fc.state() != before) change_state(i, before, fc.state());
   }
 
   for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
@@ -273,13 +298,24 @@ void Medium::finish_error_frame() {
   if (!e.recovering.empty()) schedule_recovery();
 }
 
-void Medium::change_state(std::uint32_t node, ErrorState state) {
+void Medium::change_state(std::uint32_t node, ErrorState before, ErrorState state) {
   detail::MediumErrors& e = errors();
   NetworkInterface& nic = *nodes_[node];
   CanController& c = nic.controller();
   const FaultConfinement& fc = c.confinement();
   NodeErrorHistory& h = e.counts.nodes[node];
   const TimePoint now = kernel_->now();
+  // `state` differs from the one before; error-active is the plain one (check_frame()).
+  if (e.off_bus[node] == 0) {
+    if (state == ErrorState::active) {
+      if (--e.not_plain == 0) {
+        std::fill(e.states.begin(), e.states.end(), ErrorState::active);
+        std::fill(e.present.begin(), e.present.end(), std::uint8_t{1});
+      }
+    } else if (before == ErrorState::active) {
+      ++e.not_plain;
+    }
+  }
   h.max_transmit_errors = std::max(h.max_transmit_errors, fc.transmit_error_count());
   h.max_receive_errors = std::max(h.max_receive_errors, fc.receive_error_count());
   switch (state) {
@@ -344,7 +380,7 @@ void Medium::count_recovery_until(TimePoint t) {
   std::erase_if(e.recovering, [&](const detail::Recovering& r) {
     return std::find(recovered.begin(), recovered.end(), r.node) != recovered.end();
   });
-  for (std::uint32_t node : recovered) change_state(node, ErrorState::active);
+  for (std::uint32_t node : recovered) change_state(node, ErrorState::bus_off, ErrorState::active);
 }
 
 void Medium::schedule_recovery() {

@@ -51,6 +51,14 @@ struct MediumErrors {
 
   BusErrorCounts counts;
 
+  // What lets a frame skip the loops over the nodes (the common case, even with faults on):
+  // every node error-active and on the bus (then `states` and `present` hold just that), and
+  // no node with a counter above 0 (then a good frame changes no counter).
+  std::uint32_t not_plain = 0;  // nodes not error-active, or off the bus
+  std::uint32_t off_bus_count = 0;
+  bool counting = false;       // some node may have TEC or REC above 0
+  Duration recessive_tail{0};  // 11 nominal bit times (error_handling.cpp), worked out once
+
   void resize(std::size_t n) {
     states.resize(n, ErrorState::active);
     present.resize(n, 1);

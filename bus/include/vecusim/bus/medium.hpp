@@ -149,7 +149,7 @@ class Medium {
   void finish_checked_frame();
   void finish_error_frame();
   void finish_good_frame();
-  void change_state(std::uint32_t node, ErrorState state);
+  void change_state(std::uint32_t node, ErrorState before, ErrorState state);
   void suspend(std::uint32_t node);
   void on_suspend_end();
   void count_recovery_until(TimePoint sof);
