@@ -348,6 +348,77 @@ TEST(ErrorHandling, AnErrorPassiveReceiversOwnErrorLeavesTheFrameToTheOthers) {
   EXPECT_EQ(sb.changes[1].time, rb.received[0].end);
 }
 
+// ---- CAN FD with BRS --------------------------------------------------------------------------
+
+TEST(ErrorHandling, AnErrorInTheDataPhaseIsSignalledAtTheNominalRateFromTheNextBit) {
+  Kernel k;
+  BusConfig config;
+  config.fd = true;
+  config.rates = {500'000, 2'000'000};
+  CanBus can{config};
+  can.bind(k);
+  ErrorLog log;
+  can.medium().add_error_observer(ErrorHandler::member<&ErrorLog::on_error>(&log));
+  Recorder ra, rb;
+  NetworkInterface& a = can.attach("a", ra.options());
+  can.attach("b", rb.options());
+  std::vector<std::uint8_t> zeros(16, 0);
+  const CanFrame f = CanFrame::make(CanId::standard(0x100), zeros, true, true);
+  // A data bit after a stuff bit, as above: in the data phase (after BRS).
+  const std::vector<WireBit> w = wire_bits(f);
+  const int p = data_bit_after_stuff(f);
+  ASSERT_GT(p, 0);
+  int brs = 0;
+  while (w[brs].field != BitField::brs) ++brs;
+  ASSERT_TRUE(w[p].data_rate);
+  Disturber flip{{Disturbance::Kind::bit_flip, p}, 1};
+  can.medium().set_disturbance(DisturbanceSource::member<&Disturber::on_frame>(&flip));
+  a.add(f);
+  k.run_until(TimePoint{5ms});
+  ASSERT_EQ(log.errors.size(), 1u);
+  // SOF .. BRS at 2 us a bit, ESI .. the flipped bit at 0.5 us, then the error frame at 2 us:
+  // 12 flag bits (the receiver's stuff error 6 bits after, as in the classical case), 8, 3.
+  const TimePoint flag = TimePoint{} + bits(brs + 1) + (p - brs) * 500ns;
+  EXPECT_EQ(log.errors[0].flag_start, flag);
+  EXPECT_EQ(log.errors[0].flag_bits, 12);
+  EXPECT_EQ(log.errors[0].end, flag + bits(12 + 8 + 3));
+  ASSERT_EQ(ra.confirmed.size(), 1u);
+  EXPECT_EQ(ra.confirmed[0].start, log.errors[0].end);
+}
+
+// ---- abstract loss and delay ----------------------------------------------------------------------
+
+TEST(ErrorHandling, ALostFrameReachesNoReceiverAndADelayedOneArrivesLate) {
+  Kernel k;
+  CanBus can{BusConfig{}};
+  can.bind(k);
+  Recorder ra, rb, rc;
+  NetworkInterface& a = can.attach("a", ra.options());
+  can.attach("b", rb.options());
+  can.attach("c", rc.options());
+  const CanFrame f = frame8(0x100);
+  const int T = total_bits(f);
+  Disturber loss{{Disturbance::Kind::drop, 0, NodeIndex{1}}, 1};  // b loses the first frame
+  can.medium().set_disturbance(DisturbanceSource::member<&Disturber::on_frame>(&loss));
+  a.add(f);
+  k.run_until(TimePoint{1ms});
+  EXPECT_EQ(ra.confirmed.size(), 1u);  // no error frame: the sender is confirmed
+  EXPECT_TRUE(rb.received.empty());
+  ASSERT_EQ(rc.received.size(), 1u);
+
+  Disturber late{{Disturbance::Kind::delay, 0, {}, true, 300us}, 1};  // every receiver, 300 us
+  can.medium().set_disturbance(DisturbanceSource::member<&Disturber::on_frame>(&late));
+  a.add(f);
+  k.run_until(TimePoint{3ms});
+  ASSERT_EQ(rb.received.size(), 1u);
+  ASSERT_EQ(rc.received.size(), 2u);
+  EXPECT_EQ(ra.confirmed[1].end, TimePoint{1ms} + bits(T));
+  EXPECT_EQ(rb.received[0].end, TimePoint{1ms} + bits(T) + 300us);
+  EXPECT_EQ(rc.received[1].end, TimePoint{1ms} + bits(T) + 300us);
+  EXPECT_EQ(can.medium().error_counts().dropped, 1u);
+  EXPECT_EQ(can.medium().error_counts().delayed, 1u);
+}
+
 // ---- single shot, suspend -----------------------------------------------------------------------
 
 TEST(ErrorHandling, ASingleShotControllerDropsADestroyedFrameAndALostArbitration) {
