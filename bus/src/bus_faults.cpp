@@ -177,6 +177,16 @@ void register_bus_fault_kinds(FaultSection& section) {
                      });
                    });
   section.add_kind(
+      "can-disconnected", "the bus is cut for the window: every sender is alone (ACK errors)",
+      [](const FaultEntry& e, BuildContext& ctx) {
+        CanBusComponent& bus = find_bus(e.table, ctx);
+        if (bus.bus().config().timing != BusTiming::exact)
+          e.table.fail("bus",
+                       fmt::format("bus '{}' has timing = \"ideal\": a cut bus needs timing = \"exact\"", bus.name()));
+        e.record.set_target("bus " + bus.name());
+        bus.faults().add(BusFaults::NodeOff{e.window, std::nullopt, &e.record});
+      });
+  section.add_kind(
       "can-babbling", "a node floods the bus with one identifier", [](const FaultEntry& e, BuildContext& ctx) {
         const ConfigTable& t = e.table;
         CanBusComponent& bus = find_bus(t, ctx);
@@ -261,7 +271,10 @@ void BusFaults::on_node_event(std::uint64_t arg) {
   const NodeOff& f = node_off_[arg / 2];
   const bool leaves = arg % 2 == 0;
   if (leaves) f.record->fired(kernel_->now());
-  bus_->bus().medium().set_off_bus(f.node, leaves);
+  if (f.node)
+    bus_->bus().medium().set_off_bus(*f.node, leaves);
+  else
+    bus_->bus().medium().set_disconnected(leaves);
 }
 
 void BusFaults::on_babble(std::uint64_t index) {

@@ -82,6 +82,18 @@ void Medium::set_off_bus(NodeIndex node, bool off) {
     c.release(CanController::off_bus);
 }
 
+void Medium::set_disconnected(bool disconnected) {
+  detail::MediumErrors& e = errors();
+  checks_ = true;
+  if (e.disconnected == disconnected) return;
+  e.disconnected = disconnected;
+  disconnected ? ++e.not_plain : --e.not_plain;
+  if (e.not_plain == 0) {
+    std::fill(e.states.begin(), e.states.end(), ErrorState::active);
+    std::fill(e.present.begin(), e.present.end(), std::uint8_t{1});
+  }
+}
+
 void Medium::request_recovery(NodeIndex node) {
   FaultConfinement& fc = nodes_[node.value]->controller().confinement();
   if (fc.state() != ErrorState::bus_off || fc.recovering()) return;
@@ -104,14 +116,15 @@ void Medium::check_frame() {
     CanController& c = nodes_[i]->controller();
     if (i != sender && c.candidate() != nullptr) c.drop_candidate();
   }
-  bool acknowledged = config_.ideal_acknowledge;
+  // A cut medium: nobody hears the sender, not even an ideal acknowledgement.
+  bool acknowledged = config_.ideal_acknowledge && !e.disconnected;
   if (e.not_plain == 0) {
     // Every node error-active and on the bus: the arrays say so already (see below).
     acknowledged = acknowledged || nodes_.size() >= 2;
   } else {
     for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
       e.states[i] = nodes_[i]->controller().confinement().state();
-      e.present[i] = e.off_bus[i] == 0 && e.states[i] != ErrorState::bus_off;
+      e.present[i] = e.off_bus[i] == 0 && e.states[i] != ErrorState::bus_off && (!e.disconnected || i == sender);
       if (i != sender && e.present[i]) acknowledged = true;
     }
   }

@@ -56,6 +56,7 @@ struct MediumErrors {
   // no node with a counter above 0 (then a good frame changes no counter).
   std::uint32_t not_plain = 0;  // nodes not error-active, or off the bus
   std::uint32_t off_bus_count = 0;
+  bool disconnected = false;   // the medium is cut: every node is alone (counts as not plain)
   bool counting = false;       // some node may have TEC or REC above 0
   Duration recessive_tail{0};  // 11 nominal bit times (error_handling.cpp), worked out once
 

@@ -166,6 +166,41 @@ until = "37ms"
   }
 }
 
+TEST(BusFaults, ACutBusGivesEverySenderAckErrorsAndCarriesNothing) {
+  const auto dir = fresh_dir("bus-faults-cut");
+  const auto s = run(dir, R"(
+[[fault]]
+name = "cut"
+kind = "can-disconnected"
+bus = "can"
+from = "10ms"
+until = "12ms"
+)");
+  EXPECT_EQ(s["faults"]["cut"]["fired"], 1);
+  const auto& errors = s["buses"]["can"]["errors"];
+  EXPECT_GT(errors["error_frames"].get<int>(), 0);
+  EXPECT_EQ(errors["by_kind"]["ack"], errors["error_frames"]);
+  // No frame starts in the window; every error frame does, and only its sender takes part.
+  std::istringstream in(read_file(dir / "out" / "can_frames.csv"));
+  std::string line;
+  std::getline(in, line);
+  int after = 0;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string f[16];
+    for (auto& x : f) std::getline(fields, x, ',');
+    const double start = std::stod(f[9]);
+    if (f[14] == "frame") {
+      EXPECT_FALSE(start >= 0.010 && start < 0.012) << line;
+      after += start >= 0.012;
+    } else {
+      EXPECT_TRUE(start >= 0.010 && start < 0.012) << line;
+      EXPECT_EQ(f[15], "ack") << line;
+    }
+  }
+  EXPECT_GT(after, 0);
+}
+
 TEST(BusFaults, SameSeedSameBytesAnotherSeedOtherFaults) {
   const auto dir = fresh_dir("bus-faults-seed");
   const std::string faults = R"(

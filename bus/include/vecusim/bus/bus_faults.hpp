@@ -5,7 +5,7 @@
 //   [[fault]]
 //   name = "brake demand lost"
 //   kind = "can-loss"       # can-bit-error, can-stuff-error, can-crc-error, can-loss,
-//                           # can-delay, can-node-off, can-babbling
+//                           # can-delay, can-node-off, can-disconnected, can-babbling
 //   bus = "chassis"
 //   id = 0x101              # which frames: id, sender, every n-th, count, probability
 //   from = "2s"
@@ -53,9 +53,10 @@ class BusFaults {
     std::uint64_t instances = 0;
     std::uint64_t fired = 0;
   };
+  /// A node off the bus for the window, or (no node) the whole medium cut.
   struct NodeOff {
     FaultWindow window;
-    NodeIndex node;
+    std::optional<NodeIndex> node;
     FaultRecord* record = nullptr;
   };
   struct Babbler {

@@ -97,6 +97,9 @@ class Medium {
   void set_disturbance(DisturbanceSource source);
   /// The node leaves the bus (it neither sends, receives nor acknowledges) or comes back.
   void set_off_bus(NodeIndex node, bool off);
+  /// The medium is cut (a fault): every node is alone on it, so every frame gets an ACK
+  /// error and reaches no receiver; or it is whole again.
+  void set_disconnected(bool disconnected);
   /// See NetworkInterface::request_recovery().
   void request_recovery(NodeIndex node);
   /// Errors so far (all zero while no frame could fail).
