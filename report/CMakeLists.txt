@@ -10,6 +10,7 @@ add_library(vecusim_report
   src/csv_reader.cpp
   src/csv_table.cpp
   src/frames_section.cpp
+  src/faults_section.cpp
   src/html_page.cpp
   src/run_report.cpp
   src/run_signals.cpp

@@ -20,4 +20,8 @@ std::string signals_section(const std::filesystem::path& dir, const RunReportOpt
 std::string frames_section(const std::filesystem::path& file, const nlohmann::json& summary,
                            const RunReportOptions& options);
 
+/// Faults and CAN error states from summary.json ("faults", "buses.<bus>.errors"): a
+/// timeline and tables; empty when the run had neither.
+std::string faults_section(const nlohmann::json& summary);
+
 }  // namespace vecusim::report

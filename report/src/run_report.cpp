@@ -59,6 +59,7 @@ std::string run_report_html(const std::filesystem::path& dir, const RunReportOpt
   const nlohmann::json summary =
       std::filesystem::exists(summary_file) ? read_json(summary_file) : nlohmann::json::object();
   std::string body = summary_section(summary);
+  body += faults_section(summary);
   if (run_signals_file(dir)) body += signals_section(dir, options);
   if (std::filesystem::exists(dir / "can_frames.csv")) body += frames_section(dir / "can_frames.csv", summary, options);
   return html_page(fmt::format("vecusim run: {}", summary.value("scenario", dir.filename().string())), body);

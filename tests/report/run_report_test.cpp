@@ -42,6 +42,48 @@ TEST(RunReport, SelfContainedPageWithEverySection) {
   EXPECT_EQ(html.find("src="), std::string::npos);
 }
 
+// Faults and CAN error states, from summary.json: a timeline row per fault and per node that
+// changed state, at their times over the run, and the figures in tables; error frames count
+// in no response time.
+TEST(RunReport, ShowsFaultsAndErrorStates) {
+  const auto dir = test::fresh_dir("report-faults");
+  test::write(dir / "summary.json", R"({"scenario": "f", "status": "ok", "sim_time_s": 0.04,
+    "faults": {"corrupt": {"kind": "can-bit-error", "target": "bus can, id 0x300", "fired": 32,
+                           "first_s": 0.005, "last_s": 0.015}},
+    "buses": {"can": {"errors": {"error_frames": 32, "by_kind": {"bit": 32, "stuff": 0, "crc": 0, "form": 0, "ack": 0},
+      "lost_deliveries": 0, "delayed_deliveries": 0,
+      "nodes": {"ecu": {"state": "bus-off", "tec": 256, "rec": 0, "max_tec": 256, "max_rec": 0,
+                        "error_passive": 1, "first_error_passive_s": 0.01, "bus_off": 1, "first_bus_off_s": 0.02,
+                        "recovered": 0, "last_recovered_s": null},
+                "peer": {"state": "error-active", "tec": 0, "rec": 32, "max_tec": 0, "max_rec": 32,
+                         "error_passive": 0, "first_error_passive_s": null, "bus_off": 0, "first_bus_off_s": null,
+                         "recovered": 0, "last_recovered_s": null}}}}}})");
+  // One frame and one error frame with its two lines.
+  test::write(dir / "can_frames.csv",
+              "bus,sender,id,extended,fd,brs,dlc,data,t_queued,t_arb_start,t_end,bits,stuff_bits,attempts,kind,error,"
+              "node,bit,tec,rec\n"
+              "can,ecu,0x300,0,0,0,1,00,0,0,0.01,47,0,1,frame,,,,,\n"
+              "can,ecu,0x300,0,0,0,1,00,0.02,0.02,0.03,20,0,1,error,bit,ecu,19,8,0\n"
+              "can,ecu,0x300,0,0,0,1,00,0.02,0.02,0.03,20,0,1,error,stuff,peer,24,0,1\n");
+  RunReportOptions options;
+  options.load_windows = 4;
+  const std::string html = run_report_html(dir, options);
+  EXPECT_NE(html.find("<h2>Faults and error states</h2>"), std::string::npos);
+  EXPECT_NE(html.find(">fault: corrupt</text>"), std::string::npos);
+  EXPECT_NE(html.find(">bus can, node ecu</text>"), std::string::npos);
+  EXPECT_EQ(html.find(">bus can, node peer</text>"), std::string::npos);  // it never changed state
+  // The bar from 5 to 15 ms of 40: x from 260 + 720 / 8 = 350 to 260 + 720 * 3 / 8 = 530.
+  EXPECT_NE(html.find(R"(<rect x="350.0" y="6" width="180.0" height="12")"), std::string::npos);
+  // ecu, the second row (22 px each, from y = 4, its middle 8 px down): error-passive at 10 ms
+  // (x = 440), bus-off at 20 ms (x = 620).
+  EXPECT_NE(html.find(R"(<circle cx="440.0" cy="34" r="5" fill="#e67e22"/>)"), std::string::npos);
+  EXPECT_NE(html.find(R"(<circle cx="620.0" cy="34" r="5" fill="#000000"/>)"), std::string::npos);
+  EXPECT_NE(html.find("bus can: 32 error frames (bit 32, stuff 0, CRC 0, form 0, ACK 0)"), std::string::npos);
+  EXPECT_NE(html.find("<td>ecu</td><td>bus-off</td><td>256 / 0</td>"), std::string::npos);
+  // The response-time chart counts the frame only: "1 frames".
+  EXPECT_NE(html.find("can id 0x300: 1 frames"), std::string::npos);
+}
+
 // A run that recorded its signals as MDF: the report draws them from signals.mf4, each on
 // an axis with its unit.
 TEST(RunReport, DrawsTheSignalsOfSignalsMf4WithTheirUnits) {
