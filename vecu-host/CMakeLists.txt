@@ -1,7 +1,8 @@
 # vecusim_vecu (vecusim::vecu): the host side of vECUs. Loads plug-ins (private copies,
 # checked C ABI), runs their tasks on the kernel, attaches their CAN controllers to a
 # virtual bus, wires their ports to kernel signals or through Com onto that bus, builds a
-# category-2 vECU's Com from its bus's DBC, and reads the [[vecu]] scenario section.
+# category-2 vECU's Com from its bus's DBC, reads the [[vecu]] scenario section and carries
+# out the vecu-* [[fault]] kinds.
 add_library(vecusim_vecu
   src/can_attachment.cpp
   src/dbc_com.cpp
@@ -13,6 +14,8 @@ add_library(vecusim_vecu
   src/task_scheduler.cpp
   src/vecu_component.cpp
   src/vecu_config_reader.cpp
+  src/vecu_fault_plan.cpp
+  src/vecu_faults.cpp
 )
 add_library(vecusim::vecu ALIAS vecusim_vecu)
 target_include_directories(vecusim_vecu PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -26,6 +26,11 @@ target_compile_definitions(vecu_host_tests PRIVATE ${vecu_test_definitions})
 target_include_directories(vecu_host_tests PRIVATE ${PROJECT_SOURCE_DIR}/vecu-host/src)
 add_dependencies(vecu_host_tests vecu_test_plugins hello_vecu recuperation_control brake_actuation)
 
+# The vecu-* [[fault]] kinds, run in scenarios with the [[fault]] section.
+vecusim_add_test(vecu_fault_tests SOURCES vecu_faults_test.cpp LIBS vecusim::vecu vecusim::plants vecusim::bus nlohmann_json::nlohmann_json LABEL integration)
+target_compile_definitions(vecu_fault_tests PRIVATE ${vecu_test_definitions})
+add_dependencies(vecu_fault_tests vecu_test_plugins)
+
 # A category-2 vECU's Com configuration from the bus's DBC; the run uses the example plug-in
 # brake_actuation from the build's lib folder.
 vecusim_add_test(vecu_dbc_com_tests SOURCES dbc_com_test.cpp LIBS vecusim::vecu vecusim::restbus vecusim::plants fmt::fmt nlohmann_json::nlohmann_json)
@@ -38,7 +43,7 @@ add_dependencies(vecu_allocation_tests vecu_test_plugins hello_vecu)
 
 # The vecusim command line with plug-ins, and a plug-in built out of tree against the
 # installed SDK.
-vecusim_add_test(vecu_cli_tests SOURCES cli_test.cpp check_no_load_test.cpp can_state_test.cpp out_of_tree_test.cpp supervision_test.cpp LIBS nlohmann_json::nlohmann_json LABEL integration)
+vecusim_add_test(vecu_cli_tests SOURCES cli_test.cpp check_no_load_test.cpp can_state_test.cpp vecu_faults_cli_test.cpp out_of_tree_test.cpp supervision_test.cpp LIBS nlohmann_json::nlohmann_json LABEL integration)
 target_compile_definitions(vecu_cli_tests PRIVATE ${vecu_test_definitions} VECUSIM_CMAKE_COMMAND="${CMAKE_COMMAND}"
                                                   VECUSIM_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_include_directories(vecu_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)

@@ -15,6 +15,7 @@ TaskScheduler::TaskScheduler(std::vector<Task> tasks, std::vector<std::uint32_t>
   plugin_alarms_ = alarms_.size();
   for (std::uint32_t i = 0; i < tasks_.size(); ++i)
     if (tasks_[i].settings.period > Duration{0}) alarms_.push_back({i, {}, tasks_[i].settings.period, false});
+  task_alarms_ = alarms_.size();
   stack_.reserve(tasks_.size());
   for (std::uint32_t i = 0; i < tasks_.size(); ++i)
     for (const ExecutionTime& e : tasks_[i].runnables)
@@ -40,8 +41,48 @@ void TaskScheduler::start(ComponentContext& ctx, RandomStream* execution_random)
   random_ = execution_random;
   start_watchdog(ctx);
   const TimePoint t0 = ctx.now();
-  for (std::size_t a = plugin_alarms_; a < alarms_.size(); ++a) {
+  for (std::size_t a = plugin_alarms_; a < task_alarms_; ++a) {
     alarms_[a].expiry = t0 + tasks_[alarms_[a].task].settings.offset;
+    alarms_[a].armed = true;
+  }
+  if (faults_ != nullptr) {
+    const auto first = faults_->next_change();
+    alarms_[task_alarms_] = {no_task, first.value_or(t0), Duration{0}, first.has_value()};
+  }
+  rearm();
+}
+
+void TaskScheduler::set_faults(Faults& faults) {
+  faults_ = &faults;
+  // An alarm of its own wakes the scheduler when a fault changes: rearm() needs no test.
+  if (alarms_.size() == task_alarms_) alarms_.push_back({no_task, {}, Duration{0}, false});
+}
+
+void TaskScheduler::stop() noexcept {
+  for (TaskState& st : state_) st.state = State::idle;
+  stack_.clear();
+  ready_count_ = 0;
+  last_ready_ = no_task;
+  for (std::size_t a = 0; a < task_alarms_; ++a) alarms_[a].armed = false;
+}
+
+void TaskScheduler::freeze(TimePoint t, TimePoint until) noexcept {
+  if (until <= frozen_until_) return;  // inside a freeze that lasts at least as long
+  if (!stack_.empty()) {
+    Duration& remaining = state_[stack_.back()].remaining;
+    if (t >= frozen_until_) remaining -= t - resumed_at_;  // it has run until now
+    // Its CPU comes back at `until`; a freeze without an end keeps it (its end is then the
+    // end of time, which no run reaches).
+    resumed_at_ = until == TimePoint::max() ? TimePoint::max() - remaining : until;
+  }
+  frozen_until_ = until;
+}
+
+void TaskScheduler::end_restart() {
+  initializing_ = false;
+  const TimePoint t = now();
+  for (std::size_t a = plugin_alarms_; a < task_alarms_; ++a) {
+    alarms_[a].expiry = t + tasks_[alarms_[a].task].settings.offset;
     alarms_[a].armed = true;
   }
   rearm();
@@ -79,7 +120,7 @@ Vecu_Status TaskScheduler::set_alarm(std::uint32_t alarm, Duration offset, Durat
     why = fmt::format("set_rel_alarm: no alarm #{}", alarm);
     return VECU_E_PARAM;
   }
-  const bool initializing = ctx_ == nullptr;
+  const bool initializing = ctx_ == nullptr || initializing_;
   if (offset < Duration{0} || (offset == Duration{0} && !initializing) || cycle < Duration{0}) {
     why = fmt::format("set_rel_alarm: offset {} and cycle {} (the offset must be > 0, or >= 0 in init; the cycle >= 0)",
                       format(offset), format(cycle));
@@ -107,21 +148,52 @@ void TaskScheduler::on_timer() {
   timer_pending_ = false;
   in_timer_ = true;
   const TimePoint t = ctx_->now();
-  // 1. The running task's execution ends.
+  if (faults_ != nullptr) [[unlikely]] {
+    on_timer_with_faults(t);
+  } else {
+    // 1. The running task's execution ends.
+    if (!stack_.empty()) end_if_due(t);
+    // 2. Alarms and periods that expire now, in alarm order.
+    for (AlarmState& a : alarms_) {
+      if (!a.armed || a.expiry != t) continue;
+      if (a.cycle > Duration{0})
+        a.expiry += a.cycle;
+      else
+        a.armed = false;
+      on_activation(a.task, t);
+    }
+    // 3. Whoever has the highest priority now runs.
+    if (ready_count_ > 0) dispatch(t);
+  }
+  in_timer_ = false;
+  rearm();
+}
+
+// on_timer() of a vECU with faults: their changes come after the ends of the instant (a job
+// that ends at a crash has ended) and before its activations (an activation at the start of a
+// freeze is lost, one at a reset meets the new instance).
+void TaskScheduler::on_timer_with_faults(TimePoint t) {
   if (!stack_.empty()) end_if_due(t);
-  // 2. Alarms and periods that expire now, in alarm order.
-  for (AlarmState& a : alarms_) {
+  AlarmState& change = alarms_[task_alarms_];
+  if (change.armed && change.expiry == t) {
+    faults_->change(t);
+    const auto next = faults_->next_change();
+    change.armed = next.has_value();
+    if (next) change.expiry = *next;
+  }
+  for (std::size_t i = 0; i < task_alarms_; ++i) {
+    AlarmState& a = alarms_[i];
     if (!a.armed || a.expiry != t) continue;
     if (a.cycle > Duration{0})
       a.expiry += a.cycle;
     else
       a.armed = false;
-    on_activation(a.task, t);
+    if (t < frozen_until_)
+      faults_->lost(a.task, t);
+    else
+      on_activation(a.task, t);
   }
-  // 3. Whoever has the highest priority now runs.
-  if (ready_count_ > 0) dispatch(t);
-  in_timer_ = false;
-  rearm();
+  if (ready_count_ > 0 && t >= frozen_until_) dispatch(t);
 }
 
 void TaskScheduler::end_if_due(TimePoint t) {
@@ -189,7 +261,9 @@ inline void TaskScheduler::run(std::uint32_t task, TimePoint t) {
   const Vecu_Status status = task_code(task, [&] { return api_->start_task(instance_, task); });
   running_code_ = no_task;
   if (status != VECU_OK) plugin_failed(task, "start", status);
-  const Duration execution = draw_execution_time(task);
+  Duration execution = draw_execution_time(task);
+  if (faults_ != nullptr) [[unlikely]]
+    execution = faults_->stretch(task, t, execution);
   if (execution == Duration{0}) {
     finish(task, t, true);
     return;

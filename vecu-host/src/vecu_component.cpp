@@ -5,6 +5,7 @@
 
 #include "can_attachment.hpp"
 #include "host_state.hpp"
+#include "vecu_fault_plan.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/vecu/task_scheduler.hpp"
 
@@ -29,28 +30,59 @@ std::uint64_t* slot_of(SignalStore& store, SignalId id) {
   return const_cast<std::uint64_t*>(store.all_bits().data()) + id.index;
 }
 
+// The plug-in's create, its declarations going into host.declared; what went wrong, if
+// anything (then `instance` is destroyed and null).
+std::string create_instance(const Vecu_PluginApi& api, HostState& host, Vecu_Instance*& instance) {
+  host.stage = HostState::Stage::create;
+  const Vecu_Status status = api.create(&host_api(), host.handle(), &instance);
+  host.stage = HostState::Stage::configured;
+  std::string problem;
+  if (status != VECU_OK) {
+    const char* why = instance != nullptr ? api.last_error(instance) : nullptr;
+    problem = fmt::format("create failed (status {}): {}", status,
+                          why != nullptr && *why != '\0' ? why : host.declaration_error);
+  } else if (instance == nullptr) {
+    problem = "create returned no instance";
+  } else if (!host.declaration_error.empty()) {
+    problem = fmt::format("declared an invalid interface: {}", host.declaration_error);
+  }
+  if (!problem.empty()) {
+    if (instance != nullptr) api.destroy(instance);
+    instance = nullptr;
+  }
+  return problem;
+}
+
+// What a crashed vECU's CAN controllers call instead of its plug-in (CanAttachment calls no
+// other function): frames to it and confirmations are dropped, it has nothing to send.
+Vecu_Status drop_frame(Vecu_Instance*, std::uint32_t, const Vecu_CanFrame*, Vecu_TimeNs) { return VECU_OK; }
+Vecu_Status nothing_to_send(Vecu_Instance*, std::uint32_t, const Vecu_CanSelector*, Vecu_CanFrame*, Vecu_TimeNs*,
+                            std::uint32_t* available) {
+  *available = 0;
+  return VECU_OK;
+}
+const char* no_error(Vecu_Instance*) { return ""; }
+
+const Vecu_PluginApi& crashed_api() noexcept {
+  static const Vecu_PluginApi api = [] {
+    Vecu_PluginApi a{};
+    a.struct_size = sizeof(Vecu_PluginApi);
+    a.abi_version = VECU_ABI_VERSION;
+    a.rx_indication = &drop_frame;
+    a.tx_confirmation = &drop_frame;
+    a.get_next_message = &nothing_to_send;
+    a.last_error = &no_error;
+    return a;
+  }();
+  return api;
+}
+
 }  // namespace
 
 VecuComponent::VecuComponent(std::string name, PluginLibrary library)
     : Component(name), library_(std::move(library)), host_(std::make_unique<HostState>(std::move(name))) {
-  const Vecu_PluginApi& api = library_.api();
-  const Vecu_Status status = api.create(&host_api(), host_->handle(), &instance_);
-  host_->stage = HostState::Stage::configured;
-  std::string problem;
-  if (status != VECU_OK) {
-    const char* why = instance_ != nullptr ? api.last_error(instance_) : nullptr;
-    problem = fmt::format("create failed (status {}): {}", status,
-                          why != nullptr && *why != '\0' ? why : host_->declaration_error);
-  } else if (instance_ == nullptr) {
-    problem = "create returned no instance";
-  } else if (!host_->declaration_error.empty()) {
-    problem = fmt::format("declared an invalid interface: {}", host_->declaration_error);
-  }
-  if (!problem.empty()) {
-    if (instance_ != nullptr) api.destroy(instance_);
-    instance_ = nullptr;
+  if (std::string problem = create_instance(library_.api(), *host_, instance_); !problem.empty())
     throw Error(errc::plugin_load, fmt::format("plug-in '{}': {}", library_.file().string(), problem));
-  }
 }
 
 VecuComponent::~VecuComponent() {
@@ -219,6 +251,56 @@ void VecuComponent::init_plugin(ComponentContext& ctx) {
   }
 }
 
+VecuFaultPlan& VecuComponent::faults() {
+  if (!scheduler_) throw Error(errc::model_failed, "vECU has no configuration (set_config)");
+  if (!faults_) {
+    faults_ = std::make_unique<VecuFaultPlan>(*this, *scheduler_);
+    scheduler_->set_faults(*faults_);
+  }
+  return *faults_;
+}
+
+void VecuComponent::stop_code() {
+  scheduler_->stop();
+  for (const auto& c : controllers_) c->bind(crashed_api(), nullptr);
+  host_->ctx->trace("crashed: its code stopped");
+}
+
+void VecuComponent::recreate(std::optional<PluginLibrary> library) {
+  ComponentContext& ctx = *host_->ctx;
+  scheduler_->stop();
+  library_.api().destroy(instance_);
+  instance_ = nullptr;
+  if (library) library_ = std::move(*library);  // after the destroy: the old copy goes now
+
+  const PluginInterface declared = std::move(host_->declared);
+  host_->declared = {};
+  host_->declaration_error.clear();
+  std::string problem = create_instance(library_.api(), *host_, instance_);
+  if (problem.empty() && !(host_->declared == declared)) {
+    library_.api().destroy(instance_);
+    instance_ = nullptr;
+    problem = "the new instance declared another interface than the first";
+  }
+  host_->declared = declared;
+  if (!problem.empty())
+    throw Error(errc::model_failed, fmt::format("reset of plug-in '{}': {}", library_.name(), problem));
+
+  scheduler_->bind(library_.api(), instance_);
+  for (const auto& c : controllers_) c->bind(library_.api(), instance_);
+  // The outputs start from their declared values, as at the start of the run, also for a
+  // plug-in whose init does not write them.
+  for (std::uint32_t i = 0; i < declared.ports.size(); ++i)
+    if (host_->signals[i].valid() && declared.ports[i].direction == PortDirection::output)
+      ctx.signals().write_bits(host_->signals[i], declared.ports[i].initial);
+  host_->stage = HostState::Stage::initializing;
+  scheduler_->begin_restart();
+  init_plugin(ctx);
+  scheduler_->end_restart();
+  host_->stage = HostState::Stage::running;
+  ctx.trace("reset: its plug-in was created and initialized again");
+}
+
 void VecuComponent::finish(ComponentContext& ctx) noexcept {
   if (host_->stage == HostState::Stage::done || instance_ == nullptr) return;
   const bool was_initialized = host_->stage == HostState::Stage::running;
@@ -277,6 +359,7 @@ void VecuComponent::report(nlohmann::json& summary) const {
         {{"time_s", to_seconds(host_->log[i].time)}, {"level", host_->log[i].level}, {"text", host_->log[i].text}});
   v["log"] = log;
   if (!shutdown_error_.empty()) v["shutdown_error"] = shutdown_error_;
+  if (faults_) faults_->report(v);
   summary["vecus"][name()] = v;
 }
 
@@ -292,6 +375,7 @@ std::string VecuComponent::summary_text() const {
       text += fmt::format("{:<16}   task '{}' overran {} times, first at t={}\n", "", scheduler_->tasks()[t].name,
                           s.overruns, format(s.overrun_times.front()));
   }
+  if (faults_) text += faults_->summary_text(fmt::format("{:<16}   ", ""));
   return text;
 }
 

@@ -12,6 +12,7 @@
 #include "vecusim/signal_faults.hpp"
 #include "vecusim/vecu/dbc_com.hpp"
 #include "vecusim/vecu/scenario_section.hpp"
+#include "vecusim/vecu/vecu_faults.hpp"
 
 namespace vecusim::app {
 
@@ -27,10 +28,11 @@ void register_modules(ScenarioBuilder& builder) {
   // [fmi] (the interface of an exported FMU) and [[plant]] fmu = "..." (an imported one).
   fmi::register_sections(builder);
   // [[fault]], last of all: a fault finds its target among the components of every other section.
+  // The kinds of each module: signal-* (kernel), can-* (bus), vecu-* (vECU host).
   auto faults = std::make_unique<FaultSection>();
   register_signal_fault_kinds(*faults);
-  // The bus and vECU modules add their kinds here too.
   bus::register_bus_fault_kinds(*faults);
+  vecu::register_vecu_fault_kinds(*faults);
   builder.add_section(std::move(faults));
 }
 

@@ -21,6 +21,7 @@ struct PluginInterface {
     std::string description;
     SignalType type;
     std::uint64_t default_bits;
+    bool operator==(const Param&) const = default;
   };
   struct Port {
     std::string name;
@@ -28,6 +29,7 @@ struct PluginInterface {
     SignalType type;
     PortDirection direction;
     std::uint64_t initial;
+    bool operator==(const Port&) const = default;
   };
   struct Task {
     std::string name;
@@ -35,14 +37,17 @@ struct PluginInterface {
     Duration offset{0};
     std::int32_t priority = 0;
     std::vector<std::uint32_t> runnables;  // in declaration order
+    bool operator==(const Task&) const = default;
   };
   struct Runnable {
     std::string name;
     std::uint32_t task;
+    bool operator==(const Runnable&) const = default;
   };
   struct Alarm {
     std::string name;
     std::uint32_t task;
+    bool operator==(const Alarm&) const = default;
   };
 
   std::vector<Param> params;
@@ -50,6 +55,10 @@ struct PluginInterface {
   std::vector<Task> tasks;
   std::vector<Runnable> runnables;
   std::vector<Alarm> alarms;
+
+  /// The same declaration (a plug-in re-created by a vecu-reset fault must declare what it
+  /// declared the first time).
+  bool operator==(const PluginInterface&) const = default;
 
   std::optional<std::uint32_t> find_param(std::string_view name) const { return find(params, name); }
   std::optional<std::uint32_t> find_port(std::string_view name) const { return find(ports, name); }

@@ -24,9 +24,15 @@
 //
 // Events: the scheduler keeps one kernel event pending per vECU, at the earliest of the
 // next activation and the running task's end, and nothing allocates per activation.
+//
+// Faults ([[fault]] kind = "vecu-*", vecu_faults.hpp) reach the OS through Faults: at the
+// instants where one begins or ends (after that instant's ends, before its activations) and
+// for every activation in a freeze and every job of a stretched task. Without faults this
+// costs a pointer test per timer event and per job with an execution time.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +61,20 @@ class TaskScheduler {
   };
   static constexpr std::size_t max_recorded_overruns = 100;
 
+  /// What a vECU's faults do to its OS (the scheduler never owns them).
+  class Faults {
+   public:
+    virtual ~Faults() = default;
+    /// The next instant at which a fault begins or ends, after the ones changed so far.
+    virtual std::optional<TimePoint> next_change() const = 0;
+    /// At `t`, the earliest next_change(): may stop(), freeze() or restart the OS.
+    virtual void change(TimePoint t) = 0;
+    /// An activation of `task` at `t` was lost to a freeze.
+    virtual void lost(std::uint32_t task, TimePoint t) = 0;
+    /// The execution time of a job of `task` that starts at `t`, drawn as `drawn`.
+    virtual Duration stretch(std::uint32_t task, TimePoint t, Duration drawn) = 0;
+  };
+
   /// `alarm_tasks[i]` is the task alarm i activates.
   TaskScheduler(std::vector<Task> tasks, std::vector<std::uint32_t> alarm_tasks);
   TaskScheduler(const TaskScheduler&) = delete;
@@ -72,6 +92,21 @@ class TaskScheduler {
   /// Arms the periodic tasks and schedules the first event (in initialize(), after the
   /// plug-in's init). `execution_random` draws the random execution times.
   void start(ComponentContext& ctx, RandomStream* execution_random);
+
+  // ---- faults ------------------------------------------------------------------------------
+  /// Before start().
+  void set_faults(Faults& faults);
+  /// Every task stops: the running and preempted jobs are dropped (their ends never come),
+  /// ready ones too, and no alarm or period expires any more.
+  void stop() noexcept;
+  /// From `t` to `until` no task runs: activations are lost (Faults::lost), the running job
+  /// keeps its CPU time left and goes on at `until`, as on a halted core.
+  void freeze(TimePoint t, TimePoint until) noexcept;
+  /// After stop(), around the init of the plug-in's new instance: alarms may be set with an
+  /// offset of 0 in between, as in the first init; then the periodic tasks start again from
+  /// their offsets, counted from now.
+  void begin_restart() noexcept { initializing_ = true; }
+  void end_restart();
 
   // ---- requests of the plug-in; a refusal returns a status and says why ------------------
   Vecu_Status activate(std::uint32_t task, std::string& why);
@@ -103,6 +138,7 @@ class TaskScheduler {
 
   TimePoint now() const noexcept;
   void on_timer();
+  void on_timer_with_faults(TimePoint now);
   void end_if_due(TimePoint now);
   void on_activation(std::uint32_t task, TimePoint now);
   [[gnu::noinline]] void overrun(std::uint32_t task, TimePoint now);
@@ -127,8 +163,10 @@ class TaskScheduler {
   std::vector<Task> tasks_;
   std::vector<TaskState> state_;
   std::vector<TaskStats> stats_;
-  std::vector<AlarmState> alarms_;  // the plug-in's alarms, then one per periodic task
+  // The plug-in's alarms, then one per periodic task, then with faults one for their changes.
+  std::vector<AlarmState> alarms_;
   std::size_t plugin_alarms_ = 0;
+  std::size_t task_alarms_ = 0;       // the plug-in's and the periodic ones
   std::vector<std::uint32_t> stack_;  // running task on top, preempted ones below
   TimePoint resumed_at_{};            // when the top of the stack last got the CPU
   std::uint64_t ready_seq_ = 0;
@@ -144,6 +182,9 @@ class TaskScheduler {
   std::vector<SignalId> propagate_;
   WallClockWatchdog* watchdog_ = nullptr;
   std::vector<std::string> limit_reasons_;  // per task, when any task has a wall-clock limit
+  Faults* faults_ = nullptr;
+  TimePoint frozen_until_{};   // activations before it are lost
+  bool initializing_ = false;  // a restart's init: alarms with an offset of 0 are allowed
 
   EventId timer_;
   TimePoint timer_time_{};

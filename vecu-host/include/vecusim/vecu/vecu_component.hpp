@@ -16,10 +16,14 @@
 //   finish         the plug-in's shutdown; the instance is destroyed with the component.
 //   report         summary.json "vecus" -> name: plug-in, category, per task activations,
 //                  overruns (with their times), worst response; CAN frames; log lines.
+//
+// Faults (vecu_faults.hpp) are installed while the scenario is built, after set_config():
+// a crash stops the vECU's code (stop_code), a reset makes its instance again (recreate).
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +44,7 @@ class HostState;
 class TaskScheduler;
 class CanAttachment;
 class ExactValueStore;
+class VecuFaultPlan;
 
 struct LogLine {
   TimePoint time;
@@ -77,6 +82,18 @@ class VecuComponent final : public Component {
   const std::vector<LogLine>& log() const noexcept;
   std::uint64_t log_count() const noexcept;
 
+  /// The vECU's faults, made on first use (after set_config, before initialize).
+  VecuFaultPlan& faults();
+  /// A crash: no code of the plug-in runs any more. Its tasks stop (a running job's outputs
+  /// never appear), its CAN controllers get no more frames from it and hand it none; what
+  /// it had put into a bus's transmit queue is still sent, as a controller's mailboxes are.
+  void stop_code();
+  /// A reset: the instance is destroyed and created again (in `library`, a fresh private
+  /// copy of the plug-in, when given), must declare the same interface, gets its outputs'
+  /// declared initial values and its init; its tasks start again from their offsets.
+  /// Throws Error(model_failed) when the new instance fails.
+  void recreate(std::optional<PluginLibrary> library);
+
  private:
   void init_plugin(ComponentContext& ctx);
 
@@ -86,6 +103,7 @@ class VecuComponent final : public Component {
   VecuConfig config_;
   std::unique_ptr<TaskScheduler> scheduler_;
   std::vector<std::unique_ptr<CanAttachment>> controllers_;
+  std::unique_ptr<VecuFaultPlan> faults_;  // none without faults
   std::string shutdown_error_;
 };
 
