@@ -162,6 +162,9 @@ void CanBusComponent::report(nlohmann::json& summary) const {
   if (!errors.nodes.empty()) {
     nlohmann::json e;
     e["error_frames"] = errors.error_frames;
+    e["busy_s"] = to_seconds(errors.busy);  // destroyed attempts; the bus's busy_s and load are the good frames'
+    e["load"] =
+        end_.time_since_epoch().count() > 0 ? to_seconds(errors.busy) / to_seconds(end_.time_since_epoch()) : 0.0;
     nlohmann::json by_kind;
     for (ErrorKind k : {ErrorKind::bit, ErrorKind::stuff, ErrorKind::crc, ErrorKind::form, ErrorKind::ack})
       by_kind[to_string(k)] = errors.by_kind[static_cast<int>(k)];

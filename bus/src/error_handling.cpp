@@ -243,6 +243,7 @@ void Medium::finish_error_frame() {
 
   ++e.counts.error_frames;
   ++e.counts.by_kind[static_cast<int>(o.kind)];
+  e.counts.busy += in_flight_.end - in_flight_.arbitration_start;
   e.counting = true;
 
   // Fault confinement: rules a to f for every node that took part.

@@ -185,6 +185,7 @@ until = "12ms"
   std::string line;
   std::getline(in, line);
   int after = 0;
+  double error_time = 0;  // each error frame has one line: only its sender took part
   while (std::getline(in, line)) {
     std::istringstream fields(line);
     std::string f[16];
@@ -196,9 +197,11 @@ until = "12ms"
     } else {
       EXPECT_TRUE(start >= 0.010 && start < 0.012) << line;
       EXPECT_EQ(f[15], "ack") << line;
+      error_time += std::stod(f[10]) - start;
     }
   }
   EXPECT_GT(after, 0);
+  EXPECT_NEAR(errors["busy_s"].get<double>(), error_time, 1e-12);
 }
 
 TEST(BusFaults, SameSeedSameBytesAnotherSeedOtherFaults) {

@@ -86,6 +86,9 @@ struct BusErrorCounts {
   std::uint64_t silent_errors = 0;      ///< errors of error-passive receivers alone (no error frame)
   std::uint64_t dropped = 0;            ///< deliveries left out by Disturbance::drop
   std::uint64_t delayed = 0;            ///< deliveries delayed by Disturbance::delay
+  /// Time on the wire of the destroyed attempts, SOF to the end of their error frames (not
+  /// in BusStatistics::busy_time(), which counts the frames that ended well).
+  Duration busy{0};
   std::vector<NodeErrorHistory> nodes;  ///< by node index (empty while nothing happened)
 };
 
