@@ -169,6 +169,10 @@ void register_bus_fault_kinds(FaultSection& section) {
   section.add_kind("can-node-off", "a node leaves the bus for the window",
                    [&section](const FaultEntry& e, BuildContext& ctx) {
                      CanBusComponent& bus = find_bus(e.table, ctx);
+                     if (bus.bus().config().timing != BusTiming::exact)
+                       e.table.fail("bus", fmt::format("bus '{}' has timing = \"ideal\": a node off the bus needs "
+                                                       "timing = \"exact\"",
+                                                       bus.name()));
                      e.table.get<std::string>("node");  // read now, resolved once the vECUs are on the bus
                      section.when_connected([t = e.table, &bus, window = e.window, record = &e.record](BuildContext&) {
                        const NodeIndex node = find_node(t, "node", bus);
