@@ -16,6 +16,7 @@ add_library(vecusim_bus
   src/error_frame.cpp
   src/error_signalling.cpp
   src/error_handling.cpp
+  src/stuck_dominant.cpp
   src/bus_faults.cpp
   src/can_bus.cpp
   src/release_cycle.cpp

@@ -180,6 +180,13 @@ void register_bus_fault_kinds(FaultSection& section) {
                        bus.faults().add(BusFaults::NodeOff{window, node, record});
                      });
                    });
+  section.add_kind("can-stuck-dominant", "the bus is stuck dominant for the window: error flags, rule f, bus-off",
+                   [](const FaultEntry& e, BuildContext& ctx) {
+                     CanBusComponent& bus = find_bus(e.table, ctx);
+                     require_bits(e.table, bus);
+                     e.record.set_target("bus " + bus.name());
+                     bus.faults().add(BusFaults::NodeOff{e.window, std::nullopt, &e.record, true});
+                   });
   section.add_kind(
       "can-disconnected", "the bus is cut for the window: every sender is alone (ACK errors)",
       [](const FaultEntry& e, BuildContext& ctx) {
@@ -277,6 +284,8 @@ void BusFaults::on_node_event(std::uint64_t arg) {
   if (leaves) f.record->fired(kernel_->now());
   if (f.node)
     bus_->bus().medium().set_off_bus(*f.node, leaves);
+  else if (f.stuck_dominant)
+    bus_->bus().medium().set_stuck_dominant(leaves);
   else
     bus_->bus().medium().set_disconnected(leaves);
 }

@@ -154,6 +154,7 @@ void Medium::finish_checked_frame() {
     finish_error_frame();
   else
     finish_good_frame();
+  if (errors_->stuck_pending) stick(false);  // the medium went dominant during this frame's end
 }
 
 void Medium::finish_good_frame() {
@@ -214,7 +215,8 @@ void Medium::finish_good_frame() {
     }
   }
   complete(in_flight_, any_excluded ? e.excluded.data() : nullptr);
-  if (nodes_[sender]->controller().confinement().state() == ErrorState::passive) suspend(sender);
+  // Only an error-passive sender suspends; while every node is plain none is.
+  if (e.not_plain > 0 && nodes_[sender]->controller().confinement().state() == ErrorState::passive) suspend(sender);
   if (!e.recovering.empty()) schedule_recovery();
 }
 
@@ -399,7 +401,7 @@ void Medium::count_recovery_until(TimePoint t) {
 
 void Medium::schedule_recovery() {
   detail::MediumErrors& e = *errors_;
-  if (e.recovering.empty()) return;
+  if (e.recovering.empty() || e.stuck) return;  // no recessive bit while stuck dominant
   const Duration sequence = bits_duration(FaultConfinement::recovery_sequence_bits, config_.rates.nominal);
   TimePoint due = TimePoint::max();
   for (const detail::Recovering& r : e.recovering) {

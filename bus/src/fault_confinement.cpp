@@ -75,6 +75,13 @@ std::optional<ErrorState> FaultConfinement::dominant_bits_after_own_flag(int dom
   return settle(before);
 }
 
+std::optional<ErrorState> FaultConfinement::further_dominant_bits(NodeRole role) noexcept {
+  if (state_ == ErrorState::bus_off) return std::nullopt;
+  const ErrorState before = state_;
+  add(role, error_increment);  // rule f
+  return settle(before);
+}
+
 std::optional<ErrorState> FaultConfinement::transmission_succeeded() noexcept {
   if (state_ == ErrorState::bus_off) return std::nullopt;
   const ErrorState before = state_;

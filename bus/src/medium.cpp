@@ -122,7 +122,8 @@ void Medium::start_frame() {
 }
 
 void Medium::schedule_frame_end() {
-  kernel_->schedule_at(in_flight_.end, Phase::bus, Callback::member<&Medium::on_frame_end>(this), owner_);
+  frame_end_event_ =
+      kernel_->schedule_at(in_flight_.end, Phase::bus, Callback::member<&Medium::on_frame_end>(this), owner_);
 }
 
 // A frame that follows another back to back ends by an event of its own unless nothing
@@ -163,10 +164,12 @@ void Medium::on_frame_end() {
 }
 
 bool Medium::end_frame() {
-  if (checked_) [[unlikely]]
+  if (checked_) [[unlikely]] {
     finish_checked_frame();
-  else
+    if (stuck_) return false;  // the medium went dominant at this frame's end
+  } else {
     complete(in_flight_);
+  }
   busy_ = false;
   if (candidates_.empty() && fetch_list_.empty()) return false;
   // The next arbitration belongs in Phase::arbitration of this instant, after every device

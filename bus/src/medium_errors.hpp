@@ -26,6 +26,21 @@ struct DelayedDelivery {
   bool all_receivers = false;
 };
 
+/// A node's part while the medium is stuck dominant: its detection, then rule b (a
+/// receiver) and rule f every 8 bits after its flag, each at its time.
+struct StuckNode {
+  std::uint32_t node = 0;
+  NodeRole role = NodeRole::receiver;
+  ErrorKind kind = ErrorKind::stuff;
+  int bit = 0;              // where it detected, from SOF
+  TimePoint detected{};     // end of that bit
+  TimePoint flag_end{};     // end of its 6-bit flag
+  TimePoint next{};         // its next counting step
+  int stage = 0;            // 0: detection, 1: rule b, 2: rule f
+  std::int64_t octets = 0;  // rule f steps so far
+  bool done = false;        // bus-off, or nothing left to count
+};
+
 struct MediumErrors {
   // Per node, by index
   std::vector<ErrorState> states;      // at the SOF of the frame on the wire
@@ -56,7 +71,14 @@ struct MediumErrors {
   // no node with a counter above 0 (then a good frame changes no counter).
   std::uint32_t not_plain = 0;  // nodes not error-active, or off the bus
   std::uint32_t off_bus_count = 0;
-  bool disconnected = false;   // the medium is cut: every node is alone (counts as not plain)
+  bool disconnected = false;  // the medium is cut: every node is alone (counts as not plain)
+  // Stuck dominant
+  bool stuck = false;
+  bool stuck_pending = false;  // from the end of the frame or error frame on the wire
+  bool stuck_frame = false;    // a frame was destroyed by it
+  TimePoint stuck_since{};
+  std::vector<StuckNode> stuck_nodes;
+  EventId stuck_tick{};
   bool counting = false;       // some node may have TEC or REC above 0
   Duration recessive_tail{0};  // 11 nominal bit times (error_handling.cpp), worked out once
 

@@ -419,6 +419,103 @@ TEST(ErrorHandling, ALostFrameReachesNoReceiverAndADelayedOneArrivesLate) {
   EXPECT_EQ(can.medium().error_counts().delayed, 1u);
 }
 
+// ---- a medium stuck dominant ------------------------------------------------------------------------
+
+TEST(ErrorHandling, AnIdleBusStuckDominantMakesEveryNodeErrorPassiveByRuleF) {
+  Kernel k;
+  CanBus can{BusConfig{}};
+  can.bind(k);
+  Recorder ra, rb;
+  StateLog sa, sb;
+  DeviceOptions oa = ra.options(), ob = rb.options();
+  oa.on_error_state = ErrorStateHandler::member<&StateLog::on_change>(&sa);
+  ob.on_error_state = ErrorStateHandler::member<&StateLog::on_change>(&sb);
+  NetworkInterface& a = can.attach("a", oa);
+  NetworkInterface& b = can.attach("b", ob);
+  const TimePoint t0{1ms}, t1{3ms};
+  auto stick = [&] { can.medium().set_stuck_dominant(true); };
+  auto unstick = [&] { can.medium().set_stuck_dominant(false); };
+  auto queue = [&] { a.add(frame8(0x100)); };
+  testing::at(k, t0, Phase::bus, stick);
+  testing::at(k, t0 + 100us, Phase::ecu, queue);
+  testing::at(k, t1, Phase::bus, unstick);
+  k.run_until(TimePoint{10ms});
+  // Both see an SOF at t0 and a stuff error at bit 5 (6 dominant bits): REC 1; their flags end
+  // 6 bits later (bit 11); rule b at bit 12: 9; rule f every 8 bits after the flag: REC > 127
+  // after 15 of them, 12 + 15 * 8 = 132 bits after t0.
+  for (const StateLog* log : {&sa, &sb}) {
+    ASSERT_GE(log->changes.size(), 1u);
+    EXPECT_EQ(log->changes[0].state, ErrorState::passive);
+    EXPECT_EQ(log->changes[0].time, t0 + bits(132));
+    EXPECT_EQ(log->changes[0].receive_errors, 9 + 15 * 8);
+  }
+  // REC stops at 255; nobody is bus-off. a's frame, queued meanwhile, starts after the error
+  // delimiter and intermission (11 bits) once the bus is recessive again.
+  ASSERT_EQ(ra.confirmed.size(), 1u);
+  EXPECT_EQ(ra.confirmed[0].start, t1 + bits(11));
+  // Rule h: b's REC above 127 goes to 127, error-active again; a, the sender, keeps its 255.
+  EXPECT_EQ(b.receive_error_count(), 127);
+  EXPECT_EQ(b.error_state(), ErrorState::active);
+  EXPECT_EQ(a.receive_error_count(), 255);
+}
+
+TEST(ErrorHandling, AFrameCaughtByAStuckDominantBusTakesItsSenderToBusOffAtItsBitTimes) {
+  Kernel k;
+  CanBus can{BusConfig{}};
+  can.bind(k);
+  ErrorLog log;
+  can.medium().add_error_observer(ErrorHandler::member<&ErrorLog::on_error>(&log));
+  Recorder ra, rb;
+  StateLog sa, sb;
+  DeviceOptions oa = ra.options(), ob = rb.options();
+  oa.on_error_state = ErrorStateHandler::member<&StateLog::on_change>(&sa);
+  ob.on_error_state = ErrorStateHandler::member<&StateLog::on_change>(&sb);
+  NetworkInterface& a = can.attach("a", oa);
+  can.attach("b", ob);
+  const CanFrame f = frame8(0x100, 0x5A);
+  const int T = total_bits(f);
+  const std::vector<WireBit> w = wire_bits(f);
+  const TimePoint t0{100us}, t1{10ms};
+  auto stick = [&] { can.medium().set_stuck_dominant(true); };
+  auto unstick = [&] { can.medium().set_stuck_dominant(false); };
+  testing::at(k, t0, Phase::bus, stick);
+  testing::at(k, t1, Phase::bus, unstick);
+  a.add(f);
+  k.run_until(TimePoint{20ms});
+  // From bit 50 (100 us) on every bit is dominant: a detects a bit error at its first
+  // recessive bit there; TEC 8 (rule c), then + 8 every 8 bits after its flag: error-passive
+  // at the 15th step, bus-off at the 31st.
+  int tx = 50;
+  while (!w[tx].level || w[tx].field == BitField::ack_slot) ++tx;
+  const TimePoint flag_end = TimePoint{} + bits(tx + 1 + 6);
+  ASSERT_EQ(sa.changes.size(), 3u);
+  EXPECT_EQ(sa.changes[0].state, ErrorState::passive);
+  EXPECT_EQ(sa.changes[0].time, flag_end + bits(15 * 8));
+  EXPECT_EQ(sa.changes[1].state, ErrorState::bus_off);
+  EXPECT_EQ(sa.changes[1].time, flag_end + bits(31 * 8));
+  EXPECT_EQ(sa.changes[1].transmit_errors, 256);
+  // The recovery counts from t1: 128 sequences of 11 recessive bits; then the frame again.
+  EXPECT_EQ(sa.changes[2].state, ErrorState::active);
+  EXPECT_EQ(sa.changes[2].time, t1 + bits(128 * 11));
+  ASSERT_EQ(ra.confirmed.size(), 1u);
+  EXPECT_EQ(ra.confirmed[0].start, t1 + bits(128 * 11));
+  EXPECT_EQ(ra.confirmed[0].end, t1 + bits(128 * 11 + T));
+  // One error frame, from the SOF to the end of the delimiter and intermission after t1.
+  ASSERT_EQ(log.errors.size(), 1u);
+  const auto& e = log.errors[0];
+  EXPECT_EQ(e.sof, TimePoint{});
+  EXPECT_EQ(e.end, t1 + bits(11));
+  EXPECT_EQ(e.nodes[0].kind, ErrorKind::bit);
+  EXPECT_EQ(e.nodes[0].bit, tx);
+  EXPECT_EQ(e.nodes[1].kind, ErrorKind::stuff);
+  EXPECT_GE(e.nodes[1].bit, 50);
+  EXPECT_LE(e.nodes[1].bit, 55);
+  // b: REC 1 at its stuff error, 9 by rule b, error-passive 15 steps after its flag.
+  ASSERT_GE(sb.changes.size(), 1u);
+  EXPECT_EQ(sb.changes[0].state, ErrorState::passive);
+  EXPECT_EQ(sb.changes[0].time, TimePoint{} + bits(e.nodes[1].bit + 1 + 6 + 15 * 8));
+}
+
 // ---- single shot, suspend -----------------------------------------------------------------------
 
 TEST(ErrorHandling, ASingleShotControllerDropsADestroyedFrameAndALostArbitration) {

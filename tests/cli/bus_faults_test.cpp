@@ -204,6 +204,33 @@ until = "12ms"
   EXPECT_NEAR(errors["busy_s"].get<double>(), error_time, 1e-12);
 }
 
+TEST(BusFaults, AStuckDominantBusMakesTheNodesErrorPassiveAndCarriesNothing) {
+  const auto dir = fresh_dir("bus-faults-stuck");
+  const auto s = run(dir, R"(
+[[fault]]
+name = "stuck"
+kind = "can-stuck-dominant"
+bus = "can"
+from = "10ms"
+until = "12ms"
+)");
+  EXPECT_EQ(s["faults"]["stuck"]["fired"], 1);
+  // 2 ms = 1000 bits: far more than the 132 after which every node's REC is above 127.
+  for (const char* node : {"a", "b", "c"})
+    EXPECT_EQ(s["buses"]["can"]["errors"]["nodes"][node]["error_passive"], 1) << node;
+  std::istringstream in(read_file(dir / "out" / "can_frames.csv"));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string f[11];
+    for (auto& x : f) std::getline(fields, x, ',');
+    const double start = std::stod(f[9]), end = std::stod(f[10]);
+    EXPECT_FALSE(start >= 0.010 && start < 0.012) << line;
+    EXPECT_FALSE(end > 0.010 && end < 0.012) << line;
+  }
+}
+
 TEST(BusFaults, SameSeedSameBytesAnotherSeedOtherFaults) {
   const auto dir = fresh_dir("bus-faults-seed");
   const std::string faults = R"(

@@ -82,10 +82,10 @@ struct NodeErrorHistory {
 /// A bus's errors so far.
 struct BusErrorCounts {
   std::uint64_t error_frames = 0;
-  std::uint64_t by_kind[5] = {};        ///< by ErrorKind of the first detection
-  std::uint64_t silent_errors = 0;      ///< errors of error-passive receivers alone (no error frame)
-  std::uint64_t dropped = 0;            ///< deliveries left out by Disturbance::drop
-  std::uint64_t delayed = 0;            ///< deliveries delayed by Disturbance::delay
+  std::uint64_t by_kind[5] = {};    ///< by ErrorKind of the first detection
+  std::uint64_t silent_errors = 0;  ///< errors of error-passive receivers alone (no error frame)
+  std::uint64_t dropped = 0;        ///< deliveries left out by Disturbance::drop
+  std::uint64_t delayed = 0;        ///< deliveries delayed by Disturbance::delay
   /// Time on the wire of the destroyed attempts, SOF to the end of their error frames (not
   /// in BusStatistics::busy_time(), which counts the frames that ended well).
   Duration busy{0};

@@ -5,7 +5,8 @@
 //   [[fault]]
 //   name = "brake demand lost"
 //   kind = "can-loss"       # can-bit-error, can-stuff-error, can-crc-error, can-loss,
-//                           # can-delay, can-node-off, can-disconnected, can-babbling
+//                           # can-delay, can-node-off, can-disconnected, can-stuck-dominant,
+//                           # can-babbling
 //   bus = "chassis"
 //   id = 0x101              # which frames: id, sender, every n-th, count, probability
 //   from = "2s"
@@ -53,11 +54,13 @@ class BusFaults {
     std::uint64_t instances = 0;
     std::uint64_t fired = 0;
   };
-  /// A node off the bus for the window, or (no node) the whole medium cut.
+  /// A node off the bus for the window, or (no node) the whole medium cut or, with
+  /// `stuck_dominant`, stuck dominant.
   struct NodeOff {
     FaultWindow window;
     std::optional<NodeIndex> node;
     FaultRecord* record = nullptr;
+    bool stuck_dominant = false;
   };
   struct Babbler {
     FaultWindow window;

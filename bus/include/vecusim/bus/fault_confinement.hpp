@@ -122,6 +122,9 @@ class FaultConfinement {
   /// first of them, rule f for every 8th.
   std::optional<ErrorState> dominant_bits_after_own_flag(int dominant_bits, NodeRole role,
                                                          OwnFlag flag = OwnFlag::error_flag) noexcept;
+  /// Rule f alone, for a run of dominant bits followed bit by bit (a medium stuck dominant):
+  /// another 8th consecutive dominant bit after the node's flag, + 8.
+  std::optional<ErrorState> further_dominant_bits(NodeRole role) noexcept;
   /// Rule g: a frame the node sent was acknowledged and had no error until the end of EOF.
   std::optional<ErrorState> transmission_succeeded() noexcept;
   /// Rule h: a frame was received without error up to the ACK slot and the ACK was sent.

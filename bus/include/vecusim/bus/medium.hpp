@@ -100,6 +100,9 @@ class Medium {
   /// The medium is cut (a fault): every node is alone on it, so every frame gets an ACK
   /// error and reaches no receiver; or it is whole again.
   void set_disconnected(bool disconnected);
+  /// The medium is stuck dominant (a fault) from now, or recessive again (see bus/README.md,
+  /// "Error handling": every node detects an error and counts rule f every 8 bits).
+  void set_stuck_dominant(bool stuck);
   /// See NetworkInterface::request_recovery().
   void request_recovery(NodeIndex node);
   /// Errors so far (all zero while no frame could fail).
@@ -159,6 +162,11 @@ class Medium {
   void schedule_recovery();
   void on_recovery_due();
   void on_delayed_delivery();
+  void stick(bool frame_on_wire);  // the medium goes dominant now
+  void process_stuck_until(TimePoint t);
+  void schedule_stuck_tick();
+  void on_stuck_tick();
+  void on_stuck_over();
 
   BusConfig config_;
   BusStatistics* statistics_;
@@ -179,6 +187,7 @@ class Medium {
   bool busy_ = false;
   bool arbitration_scheduled_ = false;
   Transmission in_flight_;
+  EventId frame_end_event_;  // the in-flight frame's end (a medium stuck dominant cancels it)
   std::uint64_t arbitrations_ = 0;
   detail::ReceiverLists receivers_;
   std::vector<FrameHandler> observers_;
@@ -187,6 +196,7 @@ class Medium {
   std::unique_ptr<detail::MediumErrors> errors_;
   bool checks_ = false;
   bool checked_ = false;
+  bool stuck_ = false;  // stuck dominant (stuck_dominant.cpp)
   DisturbanceSource disturbance_;
   std::vector<ErrorHandler> error_observers_;
 };
