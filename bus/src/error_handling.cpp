@@ -243,9 +243,6 @@ void Medium::finish_error_frame() {
     e.recessive_since = in_flight_.arbitration_start + time_before_bit(in_flight_.bits, last_dominant + 1, rates);
   }
 
-  ++e.counts.error_frames;
-  ++e.counts.by_kind[static_cast<int>(o.kind)];
-  e.counts.busy += in_flight_.end - in_flight_.arbitration_start;
   e.counting = true;
 
   // Fault confinement: rules a to f for every node that took part.
@@ -289,29 +286,37 @@ void Medium::finish_error_frame() {
   error.nodes = e.views;
   error.fault = e.disturbance.fault;
 
-  // The trace hash: bus, sender, SOF, flag start, end, identifier, what was detected first,
-  // where and by whom.
-  std::byte record[8 + 8 + 24 + 4 + 1 + 2 + 4];
-  const std::int64_t times[3] = {in_flight_.arbitration_start.time_since_epoch().count(),
-                                 e.flag_start.time_since_epoch().count(), in_flight_.end.time_since_epoch().count()};
-  const std::uint32_t id = in_flight_.frame.id.value | (in_flight_.frame.id.extended ? 0x8000'0000u : 0u);
-  const std::uint8_t kind = static_cast<std::uint8_t>(o.kind);
-  const std::uint16_t bit = static_cast<std::uint16_t>(o.first_bit);
-  std::memcpy(record, &name_hash_, 8);
-  std::memcpy(record + 8, &sender_hashes_[sender], 8);
-  std::memcpy(record + 16, times, 24);
-  std::memcpy(record + 40, &id, 4);
-  std::memcpy(record + 44, &kind, 1);
-  std::memcpy(record + 45, &bit, 2);
-  std::memcpy(record + 47, &o.first_detector, 4);
-  kernel_->trace().add(TraceHash::Tag::can_error, record);
-
-  for (const ErrorHandler& observer : error_observers_) observer(error);
+  publish(error);
 
   CanController& tx = nodes_[sender]->controller();
   tx.retransmit(in_flight_);
   if (tx.confinement().state() == ErrorState::passive) suspend(sender);
   if (!e.recovering.empty()) schedule_recovery();
+}
+
+// Counted, into the trace hash (bus, sender, SOF, flag start, end, identifier, what was
+// detected first, where and by whom), then to the observers.
+void Medium::publish(const BusError& error) {
+  const Transmission& t = error.frame;
+  BusErrorCounts& counts = errors_->counts;
+  ++counts.error_frames;
+  ++counts.by_kind[static_cast<int>(error.kind)];
+  counts.busy += t.end - t.arbitration_start;
+  std::byte record[8 + 8 + 24 + 4 + 1 + 2 + 4];
+  const std::int64_t times[3] = {t.arbitration_start.time_since_epoch().count(),
+                                 error.flag_start.time_since_epoch().count(), t.end.time_since_epoch().count()};
+  const std::uint32_t id = t.frame.id.value | (t.frame.id.extended ? 0x8000'0000u : 0u);
+  const std::uint8_t kind = static_cast<std::uint8_t>(error.kind);
+  const std::uint16_t bit = static_cast<std::uint16_t>(error.bit);
+  std::memcpy(record, &name_hash_, 8);
+  std::memcpy(record + 8, &sender_hashes_[t.sender.value], 8);
+  std::memcpy(record + 16, times, 24);
+  std::memcpy(record + 40, &id, 4);
+  std::memcpy(record + 44, &kind, 1);
+  std::memcpy(record + 45, &bit, 2);
+  std::memcpy(record + 47, &error.first_detector.value, 4);
+  kernel_->trace().add(TraceHash::Tag::can_error, record);
+  for (const ErrorHandler& observer : error_observers_) observer(error);
 }
 
 void Medium::change_state(std::uint32_t node, ErrorState before, ErrorState state) {

@@ -8,7 +8,6 @@
 // recessive again, the nodes' error delimiters and the intermission follow (11 bits), the
 // destroyed frame is one error frame for the observers, and it is sent again.
 #include <algorithm>
-#include <cstring>
 
 #include "medium_errors.hpp"
 #include "vecusim/bus/bus_statistics.hpp"
@@ -95,24 +94,7 @@ void Medium::set_stuck_dominant(bool stuck_now) {
       error.first_detector = NodeIndex{first->node};
       error.bits.flag = static_cast<int>((t1 - first->detected) / bit);
       error.nodes = e.views;
-      ++e.counts.error_frames;
-      ++e.counts.by_kind[static_cast<int>(first->kind)];
-      e.counts.busy += end - in_flight_.arbitration_start;
-      std::byte record[8 + 8 + 24 + 4 + 1 + 2 + 4];
-      const std::int64_t times[3] = {in_flight_.arbitration_start.time_since_epoch().count(),
-                                     first->detected.time_since_epoch().count(), end.time_since_epoch().count()};
-      const std::uint32_t id = in_flight_.frame.id.value | (in_flight_.frame.id.extended ? 0x8000'0000u : 0u);
-      const std::uint8_t kind = static_cast<std::uint8_t>(first->kind);
-      const std::uint16_t at = static_cast<std::uint16_t>(first->bit);
-      std::memcpy(record, &name_hash_, 8);
-      std::memcpy(record + 8, &sender_hashes_[in_flight_.sender.value], 8);
-      std::memcpy(record + 16, times, 24);
-      std::memcpy(record + 40, &id, 4);
-      std::memcpy(record + 44, &kind, 1);
-      std::memcpy(record + 45, &at, 2);
-      std::memcpy(record + 47, &first->node, 4);
-      kernel_->trace().add(TraceHash::Tag::can_error, record);
-      for (const ErrorHandler& observer : error_observers_) observer(error);
+      publish(error);
       nodes_[in_flight_.sender.value]->controller().retransmit(in_flight_);
     }
     e.stuck_nodes.clear();

@@ -155,6 +155,7 @@ class Medium {
   void finish_checked_frame();
   void finish_error_frame();
   void finish_good_frame();
+  void publish(const BusError& error);  // counted, into the trace hash, to the error observers
   void change_state(std::uint32_t node, ErrorState before, ErrorState state);
   void suspend(std::uint32_t node);
   void on_suspend_end();
