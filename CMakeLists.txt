@@ -36,8 +36,10 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(pugixml REQUIRED)  # FMI model descriptions, junit.xml
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)  # the expressions of checks and stimuli
 
 # The layers, lowest first (README.md, "Source layout"); no folder uses one listed after it.
 add_subdirectory(vecu-sdk)    # the plug-in ABI and the C++ SDK for vECU authors

@@ -17,7 +17,9 @@ add_library(vecusim_bus
   src/error_signalling.cpp
   src/error_handling.cpp
   src/stuck_dominant.cpp
+  src/bus_checks.cpp
   src/bus_faults.cpp
+  src/bus_stimuli.cpp
   src/can_bus.cpp
   src/release_cycle.cpp
   src/traffic_generator.cpp
@@ -25,6 +27,7 @@ add_library(vecusim_bus
   src/rta.cpp
   src/frame_log.cpp
   src/can_bus_component.cpp
+  src/scenario_lookup.cpp
   src/scenario_section.cpp
   src/signal_codec.cpp
 )

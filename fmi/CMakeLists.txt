@@ -6,7 +6,6 @@
 #
 # The shared object inside every exported FMU is an application of its own: apps/fmu.
 find_package(libzip REQUIRED)
-find_package(pugixml REQUIRED)
 
 add_library(vecusim_fmi STATIC
   src/elf_needed.cpp

@@ -10,8 +10,10 @@ add_library(vecusim_report
   src/csv_reader.cpp
   src/csv_table.cpp
   src/frames_section.cpp
+  src/golden_settings.cpp
   src/faults_section.cpp
   src/html_page.cpp
+  src/reference_checks.cpp
   src/run_report.cpp
   src/run_signals.cpp
   src/signal_stream.cpp

@@ -11,6 +11,7 @@ packages=(
   # libraries
   libtomlplusplus-dev libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev libzip-dev zipcmp zipmerge ziptool libpugixml-dev libcsv-dev
+  libmuparser-dev
   # independent tools the tests compare against
   python3-can can-utils libxml2-utils
   # the FMI tests unpack and list FMUs with unzip and zipinfo

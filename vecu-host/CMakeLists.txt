@@ -15,7 +15,9 @@ add_library(vecusim_vecu
   src/vecu_component.cpp
   src/vecu_config_reader.cpp
   src/vecu_fault_plan.cpp
+  src/vecu_checks.cpp
   src/vecu_faults.cpp
+  src/vecu_lookup.cpp
 )
 add_library(vecusim::vecu ALIAS vecusim_vecu)
 target_include_directories(vecusim_vecu PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -26,5 +26,6 @@ void add_signals_commands(CLI::App& app);    // signals show / convert
 void add_compare_commands(CLI::App& app);    // compare
 void add_attribute_commands(CLI::App& app);  // attribute
 void add_fmu_commands(CLI::App& app);        // fmu export / info
+void add_test_commands(CLI::App& app);       // test
 
 }  // namespace vecusim::cli

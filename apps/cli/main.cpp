@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   vecusim::cli::add_compare_commands(app);
   vecusim::cli::add_attribute_commands(app);
   vecusim::cli::add_fmu_commands(app);
+  vecusim::cli::add_test_commands(app);
 
   // CLI11 would say only "A subcommand is required" for a word it does not know.
   std::vector<std::string> names;

@@ -6,4 +6,4 @@ add_library(vecusim::modules ALIAS vecusim_modules)
 target_include_directories(vecusim_modules PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(vecusim_modules
   PUBLIC vecusim::kernel
-  PRIVATE vecusim_warnings vecusim::plants vecusim::bus vecusim::restbus vecusim::vecu vecusim::fmi)
+  PRIVATE vecusim_warnings vecusim::plants vecusim::bus vecusim::restbus vecusim::vecu vecusim::fmi vecusim::report)

@@ -9,39 +9,15 @@
 #include "vecusim/bus/can_bus_component.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/system.hpp"
+#include "scenario_lookup.hpp"
 
 namespace vecusim::bus {
 namespace {
 
-CanBusComponent& find_bus(const ConfigTable& t, BuildContext& ctx) {
-  const std::string name = t.get<std::string>("bus");
-  if (auto* bus = dynamic_cast<CanBusComponent*>(ctx.system.find(name))) return *bus;
-  std::vector<std::string> buses;
-  for (const auto& c : ctx.system.components())
-    if (dynamic_cast<const CanBusComponent*>(c.get()) != nullptr) buses.push_back(c->name());
-  std::string message = fmt::format("'{}' is not a CAN bus of the scenario", name);
-  if (auto close = closest_match(name, buses)) message += fmt::format("; did you mean '{}'?", *close);
-  t.fail("bus", message);
-}
-
-std::vector<std::string> device_names(CanBusComponent& bus) {
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < bus.bus().device_count(); ++i)
-    names.push_back(bus.bus().device(NodeIndex{static_cast<std::uint32_t>(i)}).name());
-  return names;
-}
-
-NodeIndex find_node(const ConfigTable& t, std::string_view key, CanBusComponent& bus) {
-  const std::string name = t.get<std::string>(key);
-  if (NetworkInterface* d = bus.bus().find_device(name)) return d->index();
-  std::string message = fmt::format("'{}' is no node of bus '{}'", name, bus.name());
-  if (auto close = closest_match(name, device_names(bus))) message += fmt::format("; did you mean '{}'?", *close);
-  t.fail(key, message);
-}
-
-std::string id_text(CanId id) {
-  return id.extended ? fmt::format("0x{:08X}", id.value) : fmt::format("0x{:03X}", id.value);
-}
+using detail::device_names;
+using detail::find_bus;
+using detail::find_node;
+using detail::id_text;
 
 // The identifier, checked against what the bus's nodes are known to send: when every node
 // of the bus (or the sender asked for) has its messages declared (traffic nodes, rest-bus

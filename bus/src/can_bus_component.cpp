@@ -9,13 +9,12 @@
 #include "vecusim/bus/bus_faults.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/results.hpp"
+#include "scenario_lookup.hpp"
 
 namespace vecusim::bus {
 namespace {
 
-std::string id_text(CanId id) {
-  return id.extended ? fmt::format("0x{:08X}", id.value) : fmt::format("0x{:03X}", id.value);
-}
+using detail::id_text;
 double ms(Duration d) { return static_cast<double>(d.count()) / 1e6; }
 const char* to_string(StuffingMode m) {
   return m == StuffingMode::exact ? "exact" : m == StuffingMode::worst_case ? "worst-case" : "none";

@@ -408,4 +408,30 @@ void ConfigTable::finish(ErrorList& errors) const {
   }
 }
 
+std::string unknown_kind_of(std::string_view what, std::string_view kind,
+                            const std::vector<std::pair<std::string, std::string>>& kinds) {
+  if (kinds.empty()) return fmt::format("is '{}', but this build has no {} kinds", kind, what);
+  std::vector<std::string> names;
+  for (const auto& [name, description] : kinds) names.push_back(name);
+  std::string text = fmt::format("is '{}', which is not a {} kind", kind, what);
+  const auto near = closest_match(kind, names);
+  text += near ? fmt::format("; did you mean '{}'? The kinds are:", *near) : std::string(". The kinds are:");
+  for (const auto& [name, description] : kinds) text += fmt::format("\n  {:<16} {}", name, description);
+  return text;
+}
+
+TimeWindow read_window(const ConfigTable& entry) {
+  TimeWindow window;
+  if (const auto from = entry.get_optional<Duration>("from")) {
+    entry.require(*from >= Duration::zero(), "from", "must not be negative");
+    window.from = time_zero + *from;
+  }
+  if (const auto until = entry.get_optional<Duration>("until")) {
+    entry.require(time_zero + *until > window.from, "until",
+                  fmt::format("is {}, which is not after 'from' ({})", format(*until), format(window.from)));
+    window.until = time_zero + *until;
+  }
+  return window;
+}
+
 }  // namespace vecusim

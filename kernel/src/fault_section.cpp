@@ -56,18 +56,11 @@ void FaultSection::when_connected(std::function<void(BuildContext& ctx)> step) {
 
 namespace {
 
-// "is 'x', which is not a fault kind; did you mean 'y'? The kinds are:" and a line per kind,
-// as add_kind() described it.
 template <class Kinds>
 std::string unknown_kind(std::string_view kind, const Kinds& kinds) {
-  if (kinds.empty()) return fmt::format("is '{}', but this build has no fault kinds", kind);
-  std::vector<std::string> names;
-  for (const auto& [name, k] : kinds) names.push_back(name);
-  std::string text = fmt::format("is '{}', which is not a fault kind", kind);
-  const auto near = closest_match(kind, names);
-  text += near ? fmt::format("; did you mean '{}'? The kinds are:", *near) : std::string(". The kinds are:");
-  for (const auto& [name, k] : kinds) text += fmt::format("\n  {:<16} {}", name, k.description);
-  return text;
+  std::vector<std::pair<std::string, std::string>> described;
+  for (const auto& [name, k] : kinds) described.emplace_back(name, k.description);
+  return unknown_kind_of("fault", kind, described);
 }
 
 }  // namespace
@@ -83,16 +76,7 @@ void FaultSection::build(const ConfigTable& entry, BuildContext& ctx) {
   const auto kind = kinds_.find(kind_name);
   if (kind == kinds_.end()) entry.fail("kind", unknown_kind(kind_name, kinds_));
 
-  FaultWindow window;
-  if (const auto from = entry.get_optional<Duration>("from")) {
-    entry.require(*from >= Duration::zero(), "from", "must not be negative");
-    window.from = time_zero + *from;
-  }
-  if (const auto until = entry.get_optional<Duration>("until")) {
-    entry.require(time_zero + *until > window.from, "until",
-                  fmt::format("is {}, which is not after 'from' ({})", format(*until), format(window.from)));
-    window.until = time_zero + *until;
-  }
+  const FaultWindow window = read_window(entry);
 
   if (report_ == nullptr) {
     if (ctx.system.find("faults") != nullptr)

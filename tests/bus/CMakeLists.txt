@@ -8,3 +8,4 @@ vecusim_add_test(bus_tests SOURCES transmit_queue_test.cpp can_bus_test.cpp resp
 vecusim_add_test(bus_scenario_tests SOURCES scenario_test.cpp LIBS vecusim::bus nlohmann_json::nlohmann_json)
 # The frame log's number formatting is checked against the kernel's.
 target_include_directories(bus_scenario_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../bus/src)
+vecusim_add_test(bus_stimuli_tests SOURCES bus_stimuli_test.cpp LIBS vecusim::bus nlohmann_json::nlohmann_json)

@@ -1,5 +1,4 @@
 # FMI: unit tests of the library, then FMUs under a test master, the archive, import.
-find_package(pugixml REQUIRED)
 
 vecusim_add_test(fmi_unit_tests
   SOURCES variable_rules_test.cpp model_description_test.cpp resource_uri_test.cpp scenario_interface_test.cpp

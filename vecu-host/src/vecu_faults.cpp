@@ -7,24 +7,13 @@
 #include <fmt/format.h>
 
 #include "vecu_fault_plan.hpp"
+#include "vecu_lookup.hpp"
 #include "vecusim/vecu/vecu_component.hpp"
 
 namespace vecusim::vecu {
 namespace {
 
-// The vECU `vecu` names; null when its entry was left out (not loaded, or failed with an
-// error of its own), since what it names cannot be checked then.
-VecuComponent* find_vecu(const FaultEntry& entry, BuildContext& ctx) {
-  const std::string name = entry.table.get<std::string>("vecu");
-  if (auto* vecu = dynamic_cast<VecuComponent*>(ctx.system.find(name))) return vecu;
-  if (ctx.names_left_out(name)) return nullptr;
-  std::vector<std::string> vecus;
-  for (const auto& component : ctx.system.components())
-    if (dynamic_cast<VecuComponent*>(component.get()) != nullptr) vecus.push_back(component->name());
-  std::string hint;
-  if (auto near = closest_match(name, vecus)) hint = fmt::format("; did you mean '{}'?", *near);
-  entry.table.fail("vecu", fmt::format("is '{}', which is not a [[vecu]] of the scenario{}", name, hint));
-}
+VecuComponent* find_vecu(const FaultEntry& entry, BuildContext& ctx) { return detail::find_vecu(entry.table, ctx); }
 
 // A crash and a reset happen at one instant.
 void refuse_until(const FaultEntry& entry) {
@@ -68,21 +57,15 @@ void build_reset(const FaultEntry& entry, BuildContext& ctx) {
 // The declared task `task` names, which must have an execution time to stretch.
 std::uint32_t overrun_task(const FaultEntry& entry, const VecuComponent& vecu, const std::string& task) {
   const PluginInterface& declared = vecu.interface();
-  const auto index = declared.find_task(task);
-  if (!index) {
-    std::string hint;
-    if (auto near = closest_match(task, PluginInterface::names(declared.tasks)))
-      hint = fmt::format("; did you mean '{}'?", *near);
-    entry.table.fail("task", fmt::format("is '{}', which is not a task of vECU '{}'{}", task, vecu.name(), hint));
-  }
+  const std::uint32_t index = detail::find_task(entry.table, "task", vecu);
   bool timed = false;
-  for (std::uint32_t r : declared.tasks[*index].runnables)
+  for (std::uint32_t r : declared.tasks[index].runnables)
     timed = timed || vecu.config().runnables.at(r).kind != ExecutionTime::Kind::none;
   if (!timed)
     entry.table.fail("task", fmt::format("is '{}', which has no execution time, so no factor can stretch it (give "
                                          "its runnables one: [[vecu]] '{}' runnables.<name>.execution_time)",
                                          task, vecu.name()));
-  return *index;
+  return index;
 }
 
 void build_overrun(const FaultEntry& entry, BuildContext& ctx) {

@@ -35,6 +35,12 @@ std::string to_string(const toml::source_region& where);
 /// likely typo (at most one edit per four characters, at least one).
 std::optional<std::string> closest_match(std::string_view word, const std::vector<std::string>& candidates);
 
+/// For the `kind` key of a section whose kinds the modules register ([[fault]], [[check]]):
+/// "is 'x', which is not a <what> kind; did you mean 'y'? The kinds are:" and a line per
+/// kind with its description.
+std::string unknown_kind_of(std::string_view what, std::string_view kind,
+                            const std::vector<std::pair<std::string, std::string>>& kinds);
+
 /// Errors gathered to be reported together, as one Error whose message has one error a line,
 /// in file order (by file, line and column; errors without a line, such as those of --set
 /// overrides, after them in the order they came), at most `shown` of them, then
@@ -149,5 +155,9 @@ class ConfigTable {
   std::string path_;
   mutable std::set<std::string, std::less<>> known_;  // every key asked for, present or not
 };
+
+/// The keys `from` (default: the start) and `until` (default: the end of the run) of
+/// `entry`, as a fault's or a check's window: from not negative, until after from.
+TimeWindow read_window(const ConfigTable& entry);
 
 }  // namespace vecusim

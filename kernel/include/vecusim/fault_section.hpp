@@ -38,11 +38,7 @@
 namespace vecusim {
 
 /// When a fault is active: from `from` (included) to `until` (excluded).
-struct FaultWindow {
-  TimePoint from{};
-  TimePoint until = TimePoint::max();
-  constexpr bool contains(TimePoint t) const noexcept { return t >= from && t < until; }
-};
+using FaultWindow = TimeWindow;
 
 /// How often one fault fired, and when.
 class FaultRecord {

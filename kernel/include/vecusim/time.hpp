@@ -40,6 +40,14 @@ using std::chrono_literals::operator""h;
 /// The start of every simulation.
 inline constexpr TimePoint time_zero{};
 
+/// A span of simulated time: from `from` (included) to `until` (excluded). When a fault
+/// is active, where a check looks.
+struct TimeWindow {
+  TimePoint from{};
+  TimePoint until = TimePoint::max();
+  constexpr bool contains(TimePoint t) const noexcept { return t >= from && t < until; }
+};
+
 /// Parses "<decimal><unit>" with unit ns, us, ms, s, min or h, and an optional sign.
 /// Throws vecusim::Error (errc::bad_value) for an unknown or missing unit, a malformed
 /// number, digits below one nanosecond ("1.5ns") and values outside the int64 range.

@@ -1,0 +1,73 @@
+// Expressions over signals, for the conditions of checks and stimuli:
+//
+//   brakes.friction_torque_demand_nm >= 0
+//   abs(sil.brake_torque_fl_nm - mil.brake_torque_fl_nm) <= 0.2 and not ego.standstill
+//
+// Names are signals ("component.port", as the SignalStore knows them), `true` and `false`;
+// numbers; + - * / ^, comparisons (< <= > >= == !=), `and` / `&&`, `or` / `||`, `not` / `!`,
+// `?:`; functions abs, min, max, sign, sqrt, exp, log, sin, cos and the others of muparser
+// (the library that compiles and evaluates them, muparser.beltoforion.de). A boolean signal
+// reads 1 or 0, an integer one its value as a double; a condition holds when its value is
+// not 0.
+//
+// Compiled once, when the scenario is built; evaluating it costs a few nanoseconds for a
+// comparison (bench/kernel). It reads the signals' values from the store when asked, so
+// an expression is bound to the store it was compiled against.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vecusim/config.hpp"
+#include "vecusim/signal.hpp"
+
+namespace vecusim {
+
+class Expression {
+ public:
+  /// Why an expression cannot be compiled, and where in its text (a byte offset).
+  struct Problem {
+    std::size_t offset = 0;
+    std::string message;  ///< "no signal 'x'; did you mean 'y'?", "unexpected end of the expression"
+  };
+
+  /// Compiles `text` against the signals of `signals`. Throws Error (bad_value) with the
+  /// problem's message; compile_at() says where.
+  Expression(std::string_view text, const SignalStore& signals);
+  ~Expression();
+  Expression(Expression&&) noexcept;
+  Expression& operator=(Expression&&) noexcept;
+
+  /// The problem of `text`, if it has one: every name must be a signal of `signals`.
+  static std::optional<Problem> problem(std::string_view text, const SignalStore& signals);
+
+  /// The value with the signals' values now.
+  double evaluate() const;
+  bool holds() const { return evaluate() != 0.0; }
+
+  /// The signals it reads, each once, in the order they first appear.
+  std::span<const SignalId> reads() const noexcept;
+  /// Whether a signal it reads holds other bits than at the last call of changed() (true
+  /// at the first call). For a check that evaluates only when its inputs change.
+  bool changed() const noexcept;
+
+  const std::string& text() const noexcept;
+  /// The values it reads now, for a message: "brakes.x = 12.5 Nm, ego.v = 3".
+  std::string values() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Compiles the expression of `entry`'s key `key` (a string). A problem is a located error
+/// (bad_scenario) that points into the string where it can (at its first character
+/// otherwise): "file:12:17: error: [[check]] 'x': key 'condition': no signal ...".
+Expression compile_at(const ConfigTable& entry, std::string_view key, const SignalStore& signals);
+
+}  // namespace vecusim

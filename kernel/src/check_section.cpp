@@ -1,0 +1,143 @@
+#include "vecusim/check_section.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "vecusim/error.hpp"
+
+namespace vecusim {
+
+std::string_view to_string(Verdict verdict) noexcept {
+  switch (verdict) {
+    case Verdict::pass: return "pass";
+    case Verdict::fail: return "fail";
+    case Verdict::error: return "error";
+  }
+  return "error";
+}
+
+// ---- CheckRecord ------------------------------------------------------------------------
+
+void CheckRecord::violated(TimePoint t, std::string_view what) {
+  if (violations_ == 0) first_ = fmt::format("at {} s: {}", format_seconds(t), what);
+  if (times_.size() < max_recorded_violations) times_.push_back(t);
+  ++violations_;
+}
+
+void CheckRecord::error(std::string why) {
+  if (!error_) error_ = std::move(why);
+}
+
+Verdict CheckRecord::verdict() const noexcept {
+  if (error_) return Verdict::error;
+  return violations_ > 0 ? Verdict::fail : Verdict::pass;
+}
+
+std::string CheckRecord::message() const {
+  std::string text;
+  if (error_) {
+    text = *error_;
+  } else if (violations_ > 0) {
+    text = first_;
+    if (violations_ > 1) text += fmt::format(" ({} violations)", violations_);
+  }
+  if (!measured_.empty()) text += text.empty() ? measured_ : fmt::format("; {}", measured_);
+  return text;
+}
+
+// ---- CheckReport ------------------------------------------------------------------------
+
+CheckRecord& CheckReport::add(std::string name, std::string kind) {
+  return records_.emplace_back(std::move(name), std::move(kind));
+}
+
+Verdict CheckReport::verdict() const noexcept {
+  Verdict worst = Verdict::pass;
+  for (const CheckRecord& r : records_) worst = std::max(worst, r.verdict());
+  return worst;
+}
+
+void CheckReport::report(nlohmann::json& summary) const {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const CheckRecord& r : records_) {
+    nlohmann::json times = nlohmann::json::array();
+    for (TimePoint t : r.violation_times()) times.push_back(to_seconds(t));
+    const auto first = r.first_violation();
+    checks.push_back({{"name", r.name()},
+                      {"kind", r.kind()},
+                      {"verdict", to_string(r.verdict())},
+                      {"message", r.message()},
+                      {"violations", r.violations()},
+                      {"first_violation_s", first ? nlohmann::json(to_seconds(*first)) : nlohmann::json(nullptr)},
+                      {"violation_times_s", std::move(times)},
+                      {"reads", r.reads()}});
+  }
+  summary["checks"] = std::move(checks);
+  summary["verdict"] = to_string(verdict());
+}
+
+std::string CheckReport::summary_text() const {
+  if (records_.empty()) return {};
+  std::size_t passed = 0;
+  for (const CheckRecord& r : records_) passed += r.verdict() == Verdict::pass ? 1 : 0;
+  std::string out = fmt::format("checks: {} of {} pass, verdict {}\n", passed, records_.size(), to_string(verdict()));
+  std::size_t width = 4;
+  for (const CheckRecord& r : records_) width = std::max(width, r.name().size());
+  width = std::min<std::size_t>(width, 48);
+  for (const CheckRecord& r : records_)
+    out += fmt::format("  {:<5} {:<{}}  {}\n", to_string(r.verdict()), r.name(), width, r.message());
+  return out;
+}
+
+// ---- CheckSection -----------------------------------------------------------------------
+
+void CheckSection::add_kind(std::string kind, std::string description, CheckBuilder builder) {
+  kinds_.insert_or_assign(std::move(kind), Kind{std::move(description), std::move(builder)});
+}
+
+void CheckSection::begin(BuildContext& /*ctx*/) {
+  report_ = nullptr;
+  names_.clear();
+  connected_.clear();
+}
+
+void CheckSection::when_connected(std::function<void(BuildContext& ctx)> step) {
+  connected_.push_back(std::move(step));
+}
+
+void CheckSection::build(const ConfigTable& entry, BuildContext& ctx) {
+  const std::string name = entry.get<std::string>("name");
+  entry.require(!name.empty(), "name", "must not be empty");
+  if (const auto first = names_.find(name); first != names_.end())
+    entry.fail("name", fmt::format("is '{}', which names the check at {} already", name, to_string(first->second)));
+  names_.emplace(name, entry.source("name"));
+
+  const std::string kind_name = entry.get<std::string>("kind");
+  const auto kind = kinds_.find(kind_name);
+  if (kind == kinds_.end()) {
+    std::vector<std::pair<std::string, std::string>> described;
+    for (const auto& [k, d] : kinds_) described.emplace_back(k, d.description);
+    entry.fail("kind", unknown_kind_of("check", kind_name, described));
+  }
+  const TimeWindow window = read_window(entry);
+
+  if (report_ == nullptr) {
+    if (ctx.system.find("checks") != nullptr)
+      entry.fail("a component is named 'checks', which is the name of the run's check report");
+    report_ = &ctx.system.emplace<CheckReport>();
+  }
+  CheckRecord& record = report_->add(name, kind_name);
+  kind->second.builder(CheckEntry{entry, name, kind_name, window, record}, ctx);
+  entry.finish();
+}
+
+void CheckSection::connect(BuildContext& ctx) {
+  ErrorList errors;
+  for (const auto& step : connected_) errors.attempt([&] { step(ctx); });
+  connected_.clear();
+  errors.throw_if_any();
+}
+
+}  // namespace vecusim

@@ -1,0 +1,210 @@
+#include "vecusim/expression.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <muParser.h>
+
+#include "vecusim/error.hpp"
+
+namespace vecusim {
+
+namespace {
+
+constexpr const char* name_chars = "0123456789_.abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
+
+bool is_name_char(char c) noexcept { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.'; }
+
+// A name token: what starts with a letter or '_' and goes on with name characters. A
+// number ("1.5", "2e3") starts with a digit or '.', so it is not one.
+struct Name {
+  std::size_t offset;
+  std::string_view text;
+};
+std::vector<Name> names_in(std::string_view text) {
+  std::vector<Name> names;
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_') {
+      std::size_t j = i;
+      while (j < text.size() && is_name_char(text[j])) ++j;
+      names.push_back({i, text.substr(i, j - i)});
+      i = j;
+    } else if (std::isdigit(static_cast<unsigned char>(c)) != 0 || c == '.') {
+      // A number, with its exponent: "1e-3" must not leave "e" as a name.
+      std::size_t j = i;
+      while (j < text.size() && (is_name_char(text[j]) ||
+                                 ((text[j] == '-' || text[j] == '+') && (text[j - 1] == 'e' || text[j - 1] == 'E'))))
+        ++j;
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return names;
+}
+
+// The words muparser does not know, as the operators it knows, of the same length, so that
+// an offset in what muparser reads is the offset in what the user wrote.
+std::string with_operators(std::string_view text) {
+  std::string out(text);
+  for (const Name& n : names_in(text)) {
+    const char* op = n.text == "and" ? "&& " : n.text == "or" ? "||" : n.text == "not" ? "!  " : nullptr;
+    if (op != nullptr) out.replace(n.offset, n.text.size(), op);
+  }
+  return out;
+}
+
+double logical_not(double x) { return x == 0.0 ? 1.0 : 0.0; }
+
+void set_up(mu::Parser& parser) {
+  parser.DefineNameChars(name_chars);
+  parser.DefineInfixOprt("!", logical_not);
+  parser.DefineConst("true", 1.0);
+  parser.DefineConst("false", 0.0);
+}
+
+// Names that the expression uses as variables: every name that is no function or constant.
+bool is_word(std::string_view name) { return name == "and" || name == "or" || name == "not"; }
+
+// muparser says "Unexpected token "x" found at position 3."; the position is given apart.
+std::string problem_text(const mu::Parser::exception_type& e) {
+  std::string message = e.GetMsg();
+  if (const auto at = message.find(" at position"); at != std::string::npos) message.erase(at);
+  if (const auto found = message.find(" found"); found != std::string::npos) message.erase(found);
+  while (!message.empty() && (message.back() == '.' || message.back() == ' ')) message.pop_back();
+  if (!message.empty()) message.front() = static_cast<char>(std::tolower(static_cast<unsigned char>(message.front())));
+  return message;
+}
+
+}  // namespace
+
+struct Expression::Impl {
+  std::string text;
+  mu::Parser parser;
+  const SignalStore* signals = nullptr;
+  std::vector<SignalId> reads;
+  std::vector<SignalType> types;
+  std::vector<double> slots;                // what muparser reads: one per signal read
+  mutable std::vector<std::uint64_t> last;  // the bits at the last changed()
+  mutable bool seen = false;
+
+  void refresh() const {
+    auto& s = const_cast<std::vector<double>&>(slots);
+    for (std::size_t i = 0; i < reads.size(); ++i) {
+      const std::uint64_t b = signals->bits(reads[i]);
+      switch (types[i]) {
+        case SignalType::real: s[i] = from_bits<double>(b); break;
+        case SignalType::integer: s[i] = static_cast<double>(from_bits<std::int64_t>(b)); break;
+        case SignalType::boolean: s[i] = b != 0 ? 1.0 : 0.0; break;
+      }
+    }
+  }
+};
+
+std::optional<Expression::Problem> Expression::problem(std::string_view text, const SignalStore& signals) {
+  if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }))
+    return Problem{0, "is empty"};
+  // Names first: "no signal 'x'; did you mean 'y'?" says more than muparser's "unexpected token".
+  mu::Parser parser;
+  set_up(parser);
+  for (const Name& n : names_in(text)) {
+    if (is_word(n.text) || n.text == "true" || n.text == "false") continue;
+    const std::string name(n.text);
+    if (parser.GetFunDef().count(name) != 0) continue;
+    const auto after = text.find_first_not_of(' ', n.offset + n.text.size());
+    if (after != std::string_view::npos && text[after] == '(')
+      return Problem{n.offset,
+                     fmt::format("'{}' is no function (functions: abs, min, max, sign, sqrt, exp, log, ...)", name)};
+    if (!signals.find(name)) return Problem{n.offset, signals.why_not_a_signal(name)};
+  }
+  try {
+    double dummy = 0;
+    for (const Name& n : names_in(text))
+      if (signals.find(n.text)) parser.DefineVar(std::string(n.text), &dummy);
+    parser.SetExpr(with_operators(text));
+    parser.Eval();
+  } catch (const mu::Parser::exception_type& e) {
+    return Problem{std::min<std::size_t>(static_cast<std::size_t>(std::max(0, e.GetPos())), text.size()),
+                   problem_text(e)};
+  }
+  return std::nullopt;
+}
+
+Expression::Expression(std::string_view text, const SignalStore& signals) : impl_(std::make_unique<Impl>()) {
+  if (const auto p = problem(text, signals))
+    throw Error(errc::bad_value, fmt::format("expression '{}': {}", text, p->message));
+  impl_->text = std::string(text);
+  impl_->signals = &signals;
+  set_up(impl_->parser);
+  for (const Name& n : names_in(text)) {
+    const auto id = signals.find(n.text);
+    if (!id || std::find(impl_->reads.begin(), impl_->reads.end(), *id) != impl_->reads.end()) continue;
+    impl_->reads.push_back(*id);
+    impl_->types.push_back(signals.info(*id).type);
+  }
+  impl_->slots.assign(impl_->reads.size(), 0.0);  // sized once: muparser keeps their addresses
+  impl_->last.assign(impl_->reads.size(), 0);
+  for (std::size_t i = 0; i < impl_->reads.size(); ++i)
+    impl_->parser.DefineVar(signals.info(impl_->reads[i]).name, &impl_->slots[i]);
+  impl_->parser.SetExpr(with_operators(text));
+}
+
+Expression::~Expression() = default;
+Expression::Expression(Expression&&) noexcept = default;
+Expression& Expression::operator=(Expression&&) noexcept = default;
+
+double Expression::evaluate() const {
+  impl_->refresh();
+  try {
+    return impl_->parser.Eval();
+  } catch (const mu::Parser::exception_type&) {
+    return std::nan("");  // compiled and checked already: muparser has no error left to raise
+  }
+}
+
+std::span<const SignalId> Expression::reads() const noexcept { return impl_->reads; }
+
+bool Expression::changed() const noexcept {
+  bool changed = !impl_->seen;
+  impl_->seen = true;
+  for (std::size_t i = 0; i < impl_->reads.size(); ++i) {
+    const std::uint64_t b = impl_->signals->bits(impl_->reads[i]);
+    if (b != impl_->last[i]) {
+      impl_->last[i] = b;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+const std::string& Expression::text() const noexcept { return impl_->text; }
+
+std::string Expression::values() const {
+  std::string out;
+  impl_->refresh();
+  for (std::size_t i = 0; i < impl_->reads.size(); ++i) {
+    const PortInfo& info = impl_->signals->info(impl_->reads[i]);
+    if (!out.empty()) out += ", ";
+    out += fmt::format("{} = {}", info.name, impl_->slots[i]);
+    if (!info.unit.empty()) out += fmt::format(" {}", info.unit);
+  }
+  return out;
+}
+
+Expression compile_at(const ConfigTable& entry, std::string_view key, const SignalStore& signals) {
+  const std::string text = entry.get<std::string>(key);
+  const auto p = Expression::problem(text, signals);
+  if (!p) return Expression(text, signals);
+  // Into the string where the file has it as it is (one line, no escapes): the opening quote
+  // and then the text, character for character.
+  toml::source_region where = entry.source(key);
+  const bool verbatim = where.begin.line == where.end.line && where.end.column > where.begin.column &&
+                        static_cast<std::size_t>(where.end.column - where.begin.column) == text.size() + 2;
+  if (verbatim) where.begin.column = static_cast<toml::source_index>(where.begin.column + 1 + p->offset);
+  config_error(where, fmt::format("{}: '{}' {}", entry.what(), key, p->message));
+}
+
+}  // namespace vecusim
