@@ -1,6 +1,7 @@
 find_package(Threads REQUIRED)  # the wall-clock watchdog's thread
 
 add_library(vecusim_kernel
+  src/activity_record.cpp
   src/check_section.cpp
   src/config.cpp
   src/csv_text.cpp
@@ -9,6 +10,7 @@ add_library(vecusim_kernel
   src/expression.cpp
   src/fault_section.cpp
   src/kernel.cpp
+  src/kind_section.cpp
   src/random.cpp
   src/results.cpp
   src/scenario.cpp

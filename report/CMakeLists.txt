@@ -5,6 +5,7 @@ find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
 add_library(vecusim_report
   src/attribution.cpp
   src/bus_load.cpp
+  src/checks_section.cpp
   src/column_reducer.cpp
   src/compare.cpp
   src/csv_reader.cpp

@@ -14,8 +14,13 @@ echo
 echo "== MiL vs SiL"
 "$vecusim" compare results/recuperation_mil results/recuperation_sil --out results/compare
 echo
+echo "== The case study's test cases: checks with verdicts, junit.xml (configs/tests)"
+"$vecusim" test configs/tests --out results/test
+echo
 echo "Results:"
 echo "  results/recuperation_mil/report.html   MiL run: summary, signals over time"
 echo "  results/recuperation_sil/report.html   SiL run: the same, plus bus load and response times per CAN id"
 echo "  results/compare/compare.html           MiL vs SiL: both signals and their difference, per signal"
 echo "  (signals.csv, summary.json and can_frames.csv next to each report; compare.json next to compare.html)"
+echo "  results/test/report.html               the test cases' verdicts, linking each run's report"
+echo "  results/test/junit.xml                 the same for a CI server (Jenkins, GitLab)"

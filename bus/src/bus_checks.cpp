@@ -27,12 +27,14 @@ class FrameCheck : public SampledCheck {
 
  protected:
   virtual void frame(const Transmission& t) = 0;
+  /// Which frames frame() gets: by default those that end in the window.
+  virtual bool accepts(const Transmission& t) const { return window().contains(t.end); }
   void step(TimePoint /*t*/) override {}
   CanBusComponent& bus() noexcept { return bus_; }
 
  private:
   void on_frame(const Transmission& t) {
-    if (window().contains(t.end)) frame(t);
+    if (accepts(t)) frame(t);
   }
   CanBusComponent& bus_;
 };
@@ -69,8 +71,8 @@ class ResponseBound final : public FrameCheck {
       record().violated(window().from, fmt::format("no frame of {} ended in the window", fmt::join(ids, ", ")));
       return;
     }
-    record().set_measured(fmt::format("{} frames, max response {} ({} at {} s)", frames_, format(worst_),
-                                      id_text(worst_id_), format_seconds(worst_at_)));
+    record().set_measured(fmt::format("{} frame{}, max response {} ({} at {} s)", frames_, frames_ == 1 ? "" : "s",
+                                      format(worst_), id_text(worst_id_), format_seconds(worst_at_)));
   }
 
   std::map<std::uint64_t, Duration> bounds_;
@@ -97,13 +99,16 @@ class NoDrops final : public SampledCheck {
   void step(TimePoint t) override {
     // The per-identifier count is a search: read it only when the bus's total moved.
     const std::uint64_t total = bus_.bus().dropped();
+    if (!started_) {
+      // The first step of the window: drops before it are not this check's.
+      started_ = true;
+      seen_total_ = total;
+      before_ = dropped();
+      return;
+    }
     if (total == seen_total_) return;
     seen_total_ = total;
     const std::uint64_t now = dropped();
-    if (!started_) {
-      started_ = true;
-      before_ = now;  // drops before the window are not this check's
-    }
     if (now > counted_ + before_) {
       record().violated(t,
                         fmt::format("{} frame{} dropped{} by a full transmit queue", now - counted_ - before_,
@@ -112,7 +117,7 @@ class NoDrops final : public SampledCheck {
     }
   }
   void settle(std::optional<TimePoint> /*last*/) override {
-    if (counted_ > 0) record().set_measured(fmt::format("{} frames dropped in all", counted_));
+    record().set_measured(counted_ > 0 ? fmt::format("{} frames dropped in all", counted_) : "no frame dropped");
   }
 
   CanBusComponent& bus_;
@@ -137,19 +142,27 @@ class ErrorStates final : public SampledCheck {
     };
     std::vector<Event> events;
     const auto& nodes = bus_.bus().medium().error_counts().nodes;
+    bool unrecorded = false;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       if (node_ && node_->value != i) continue;
       const NodeErrorHistory& h = nodes[i];
       const std::string name = bus_.bus().device(NodeIndex{static_cast<std::uint32_t>(i)}).name();
-      if (!allow_passive_ && h.error_passive > 0 && window().contains(h.first_error_passive))
-        events.push_back({h.first_error_passive, fmt::format("node '{}' became error-passive ({} time{} in the run)",
-                                                             name, h.error_passive, h.error_passive == 1 ? "" : "s")});
-      if (h.bus_off > 0 && window().contains(h.first_bus_off))
-        events.push_back({h.first_bus_off, fmt::format("node '{}' went bus-off ({} time{} in the run)", name, h.bus_off,
-                                                       h.bus_off == 1 ? "" : "s")});
+      for (const NodeErrorHistory::Change& c : h.changes) {
+        if (!window().contains(c.at)) continue;
+        if (c.state == ErrorState::bus_off)
+          events.push_back({c.at, fmt::format("node '{}' went bus-off", name)});
+        else if (c.state == ErrorState::passive && !allow_passive_)
+          events.push_back({c.at, fmt::format("node '{}' became error-passive", name)});
+      }
+      unrecorded = unrecorded || h.changes.size() == NodeErrorHistory::max_recorded_changes;
     }
     std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.at < b.at; });
     for (const Event& e : events) record().violated(e.at, e.what);
+    if (unrecorded)
+      record().set_measured(
+          fmt::format("changes after the first {} of a node are not kept", NodeErrorHistory::max_recorded_changes));
+    else if (events.empty())
+      record().set_measured(allow_passive_ ? "no node went bus-off" : "every node stayed error-active");
   }
 
   CanBusComponent& bus_;
@@ -164,9 +177,13 @@ class LoadBound final : public FrameCheck {
       : FrameCheck(window, record, bus), max_(max), span_(span) {}
 
  private:
+  // Every frame on the wire during the window, with its part in it (cut at `from` and `until`).
+  bool accepts(const Transmission& t) const override {
+    return t.end > window().from && t.arbitration_start < window().until;
+  }
   void frame(const Transmission& t) override {
     TimePoint begin = std::max(t.arbitration_start, window().from);
-    const TimePoint end = t.end;
+    const TimePoint end = std::min(t.end, window().until);
     if (!span_) {
       busy_ += end - begin;
       return;
@@ -209,6 +226,11 @@ class LoadBound final : public FrameCheck {
     } else {
       // Only whole windows: a last partial one would weigh a few frames as a full load.
       close_until((end - window().from) / *span_);
+      if (bucket_ == 0) {
+        record().error(fmt::format("no whole window of {} fits between {} s and {} s", format(*span_),
+                                   format_seconds(window().from), format_seconds(end)));
+        return;
+      }
     }
     record().set_measured(span_ ? fmt::format("max load {:.2f} % (the {} from {} s)", 100 * worst_, format(*span_),
                                               format_seconds(worst_at_))
@@ -280,6 +302,7 @@ void register_bus_check_kinds(CheckSection& section) {
         const auto node = t.get_optional<std::string>("node");
         // vECUs attach their controllers once every section is connected.
         section.when_connected([t, &bus, node, allow_passive, &record = e.record, window = e.window](BuildContext& c) {
+          if (node && !c.left_out.empty()) return;  // the node may be a vECU not loaded
           std::optional<NodeIndex> index;
           if (node) index = find_node(t, "node", bus);
           record.set_reads({node ? fmt::format("{} {}", bus.name(), *node) : bus.name()});

@@ -115,7 +115,10 @@ void build_frame_fault(FaultSection& section, const FaultEntry& e, BuildContext&
     r.disturbance.delay = t.get<Duration>("delay");
     t.require(r.disturbance.delay > Duration{0}, "delay", "must be above 0");
   }
-  section.when_connected([t, &bus, r, names](BuildContext&) mutable {
+  section.when_connected([t, &bus, r, names](BuildContext& c) mutable {
+    // A component left out (`vecusim check --no-load`) may be a node of the bus, whose
+    // frames only its code knows: what the fault names cannot be checked then.
+    if (!c.left_out.empty()) return;
     if (names.sender) r.sender = find_node(t, "sender", bus);
     if (names.receiver) r.disturbance.receiver = find_node(t, "receiver", bus);
     if (r.sender && names.receiver && r.disturbance.receiver == *r.sender)
@@ -142,20 +145,21 @@ void register_bus_fault_kinds(FaultSection& section) {
   frame_kind("can-crc-error", "one receiver finds a CRC error in matching frames (a local error)", Kind::crc_error);
   frame_kind("can-loss", "matching frames do not reach their receivers (no error frame)", Kind::drop);
   frame_kind("can-delay", "matching frames reach their receivers late (no error frame)", Kind::delay);
-  section.add_kind("can-node-off", "a node leaves the bus for the window",
-                   [&section](const FaultEntry& e, BuildContext& ctx) {
-                     CanBusComponent& bus = find_bus(e.table, ctx);
-                     if (bus.bus().config().timing != BusTiming::exact)
-                       e.table.fail("bus", fmt::format("bus '{}' has timing = \"ideal\": a node off the bus needs "
-                                                       "timing = \"exact\"",
-                                                       bus.name()));
-                     e.table.get<std::string>("node");  // read now, resolved once the vECUs are on the bus
-                     section.when_connected([t = e.table, &bus, window = e.window, record = &e.record](BuildContext&) {
-                       const NodeIndex node = find_node(t, "node", bus);
-                       record->set_target("bus " + bus.name() + ", node " + bus.bus().device(node).name());
-                       bus.faults().add(BusFaults::NodeOff{window, node, record});
-                     });
-                   });
+  section.add_kind(
+      "can-node-off", "a node leaves the bus for the window", [&section](const FaultEntry& e, BuildContext& ctx) {
+        CanBusComponent& bus = find_bus(e.table, ctx);
+        if (bus.bus().config().timing != BusTiming::exact)
+          e.table.fail("bus", fmt::format("bus '{}' has timing = \"ideal\": a node off the bus needs "
+                                          "timing = \"exact\"",
+                                          bus.name()));
+        e.table.get<std::string>("node");  // read now, resolved once the vECUs are on the bus
+        section.when_connected([t = e.table, &bus, window = e.window, record = &e.record](BuildContext& c) {
+          if (!c.left_out.empty()) return;  // the node may be a vECU not loaded
+          const NodeIndex node = find_node(t, "node", bus);
+          record->set_target("bus " + bus.name() + ", node " + bus.bus().device(node).name());
+          bus.faults().add(BusFaults::NodeOff{window, node, record});
+        });
+      });
   section.add_kind("can-stuck-dominant", "the bus is stuck dominant for the window: error flags, rule f, bus-off",
                    [](const FaultEntry& e, BuildContext& ctx) {
                      CanBusComponent& bus = find_bus(e.table, ctx);

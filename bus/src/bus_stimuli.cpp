@@ -9,48 +9,12 @@
 #include "vecusim/bus/can_bus_component.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/system.hpp"
+#include "scenario_lookup.hpp"
 
 namespace vecusim::bus {
 namespace {
 
-// The same lookups and syntax as [[fault]] (bus_faults.cpp) and [[bus.node.message]]
-// (scenario_section.cpp), whose helpers are private to their files.
-CanBusComponent& find_bus(const ConfigTable& t, BuildContext& ctx) {
-  const std::string name = t.get<std::string>("bus");
-  if (auto* bus = dynamic_cast<CanBusComponent*>(ctx.system.find(name))) return *bus;
-  std::vector<std::string> buses;
-  for (const auto& c : ctx.system.components())
-    if (dynamic_cast<const CanBusComponent*>(c.get()) != nullptr) buses.push_back(c->name());
-  std::string message = fmt::format("'{}' is not a CAN bus of the scenario", name);
-  if (auto close = closest_match(name, buses)) message += fmt::format("; did you mean '{}'?", *close);
-  t.fail("bus", message);
-}
-
-std::vector<std::uint8_t> parse_hex(const ConfigTable& t, std::string_view key) {
-  const std::string text = t.get<std::string>(key);
-  std::vector<std::uint8_t> bytes;
-  int nibbles = 0;
-  unsigned value = 0;
-  for (char c : text) {
-    if (c == ' ' || c == '_' || c == ':') continue;
-    int v;
-    if (c >= '0' && c <= '9')
-      v = c - '0';
-    else if (c >= 'a' && c <= 'f')
-      v = c - 'a' + 10;
-    else if (c >= 'A' && c <= 'F')
-      v = c - 'A' + 10;
-    else
-      t.fail(key, fmt::format("is not hexadecimal bytes: '{}' is not a hex digit", c));
-    value = value * 16 + static_cast<unsigned>(v);
-    if (++nibbles % 2 == 0) {
-      bytes.push_back(static_cast<std::uint8_t>(value));
-      value = 0;
-    }
-  }
-  if (nibbles % 2 != 0) t.fail(key, "has an odd number of hex digits");
-  return bytes;
-}
+using detail::find_bus;
 
 std::string id_text(CanId id) {
   return id.extended ? fmt::format("0x{:08X}", id.value) : fmt::format("0x{:03X}", id.value);
@@ -71,7 +35,7 @@ CanFrame read_frame(const ConfigTable& t, const CanBusComponent& bus) {
   if (dlc && (*dlc < 0 || *dlc > 15)) t.fail("dlc", fmt::format("is {}, not a DLC (0 to 15)", *dlc));
   std::vector<std::uint8_t> bytes;
   if (t.has("data")) {
-    bytes = parse_hex(t, "data");
+    bytes = detail::read_hex_bytes(t, "data");
     if (dlc) {
       const std::size_t length = dlc_to_length(static_cast<std::uint8_t>(*dlc), fd);
       if (bytes.size() != length)

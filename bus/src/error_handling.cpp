@@ -339,6 +339,7 @@ void Medium::change_state(std::uint32_t node, ErrorState before, ErrorState stat
   }
   h.max_transmit_errors = std::max(h.max_transmit_errors, fc.transmit_error_count());
   h.max_receive_errors = std::max(h.max_receive_errors, fc.receive_error_count());
+  if (h.changes.size() < NodeErrorHistory::max_recorded_changes) h.changes.push_back({now, state});
   switch (state) {
     case ErrorState::passive:
       if (h.error_passive++ == 0) h.first_error_passive = now;

@@ -45,4 +45,30 @@ std::optional<CanId> read_id(const ConfigTable& t) {
   return CanId{static_cast<std::uint32_t>(*id), extended};
 }
 
+std::vector<std::uint8_t> read_hex_bytes(const ConfigTable& t, std::string_view key) {
+  const std::string text = t.get<std::string>(key);
+  std::vector<std::uint8_t> bytes;
+  int nibbles = 0;
+  unsigned value = 0;
+  for (char c : text) {
+    if (c == ' ' || c == '_' || c == ':') continue;
+    int v;
+    if (c >= '0' && c <= '9')
+      v = c - '0';
+    else if (c >= 'a' && c <= 'f')
+      v = c - 'a' + 10;
+    else if (c >= 'A' && c <= 'F')
+      v = c - 'A' + 10;
+    else
+      t.fail(key, fmt::format("is not hexadecimal bytes: '{}' is not a hex digit", c));
+    value = value * 16 + static_cast<unsigned>(v);
+    if (++nibbles % 2 == 0) {
+      bytes.push_back(static_cast<std::uint8_t>(value));
+      value = 0;
+    }
+  }
+  if (nibbles % 2 != 0) t.fail(key, "has an odd number of hex digits");
+  return bytes;
+}
+
 }  // namespace vecusim::bus::detail

@@ -2,6 +2,7 @@
 // system being built, with the located error that suggests the closest name.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,5 +24,8 @@ NodeIndex find_node(const ConfigTable& t, std::string_view key, CanBusComponent&
 std::string id_text(CanId id);
 /// The keys `id` (when present) and `extended` (default false), checked to fit 11 or 29 bits.
 std::optional<CanId> read_id(const ConfigTable& t);
+
+/// The hex bytes of `t`'s key `key` ("02 01 0D", "02010D", "02:01:0d"), whole bytes only.
+std::vector<std::uint8_t> read_hex_bytes(const ConfigTable& t, std::string_view key);
 
 }  // namespace vecusim::bus::detail

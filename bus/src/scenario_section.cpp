@@ -3,35 +3,10 @@
 #include <fmt/format.h>
 
 #include "vecusim/error.hpp"
+#include "scenario_lookup.hpp"
 
 namespace vecusim::bus {
 namespace {
-
-std::vector<std::uint8_t> parse_hex(const ConfigTable& t, std::string_view key) {
-  const std::string text = t.get<std::string>(key);
-  std::vector<std::uint8_t> bytes;
-  int nibbles = 0;
-  unsigned value = 0;
-  for (char c : text) {
-    if (c == ' ' || c == '_' || c == ':') continue;
-    int v;
-    if (c >= '0' && c <= '9')
-      v = c - '0';
-    else if (c >= 'a' && c <= 'f')
-      v = c - 'a' + 10;
-    else if (c >= 'A' && c <= 'F')
-      v = c - 'A' + 10;
-    else
-      t.fail(key, fmt::format("is not hexadecimal bytes: '{}' is not a hex digit", c));
-    value = value * 16 + static_cast<unsigned>(v);
-    if (++nibbles % 2 == 0) {
-      bytes.push_back(static_cast<std::uint8_t>(value));
-      value = 0;
-    }
-  }
-  if (nibbles % 2 != 0) t.fail(key, "has an odd number of hex digits");
-  return bytes;
-}
 
 PeriodicMessage read_message(const ConfigTable& m, bool bus_fd, bool periodic) {
   PeriodicMessage out;
@@ -67,7 +42,7 @@ PeriodicMessage read_message(const ConfigTable& m, bool bus_fd, bool periodic) {
   if (dlc && (*dlc < 0 || *dlc > 15)) m.fail("dlc", fmt::format("is {}, not a DLC (0 to 15)", *dlc));
   if (m.has("data")) {
     if (counter) m.fail("counter", "a message has either data or counter = true, not both");
-    const auto bytes = parse_hex(m, "data");
+    const auto bytes = detail::read_hex_bytes(m, "data");
     if (dlc) {
       const std::size_t length = dlc_to_length(static_cast<std::uint8_t>(*dlc), out.fd);
       if (bytes.size() != length)

@@ -93,51 +93,19 @@ std::string CheckReport::summary_text() const {
 
 // ---- CheckSection -----------------------------------------------------------------------
 
-void CheckSection::add_kind(std::string kind, std::string description, CheckBuilder builder) {
-  kinds_.insert_or_assign(std::move(kind), Kind{std::move(description), std::move(builder)});
-}
-
-void CheckSection::begin(BuildContext& /*ctx*/) {
+void CheckSection::begin(BuildContext& ctx) {
+  KindSection::begin(ctx);
   report_ = nullptr;
-  names_.clear();
-  connected_.clear();
-}
-
-void CheckSection::when_connected(std::function<void(BuildContext& ctx)> step) {
-  connected_.push_back(std::move(step));
 }
 
 void CheckSection::build(const ConfigTable& entry, BuildContext& ctx) {
-  const std::string name = entry.get<std::string>("name");
-  entry.require(!name.empty(), "name", "must not be empty");
-  if (const auto first = names_.find(name); first != names_.end())
-    entry.fail("name", fmt::format("is '{}', which names the check at {} already", name, to_string(first->second)));
-  names_.emplace(name, entry.source("name"));
-
-  const std::string kind_name = entry.get<std::string>("kind");
-  const auto kind = kinds_.find(kind_name);
-  if (kind == kinds_.end()) {
-    std::vector<std::pair<std::string, std::string>> described;
-    for (const auto& [k, d] : kinds_) described.emplace_back(k, d.description);
-    entry.fail("kind", unknown_kind_of("check", kind_name, described));
-  }
+  const std::string name = read_name(entry);
+  std::string kind;
+  const CheckBuilder& builder = read_kind(entry, kind);
   const TimeWindow window = read_window(entry);
-
-  if (report_ == nullptr) {
-    if (ctx.system.find("checks") != nullptr)
-      entry.fail("a component is named 'checks', which is the name of the run's check report");
-    report_ = &ctx.system.emplace<CheckReport>();
-  }
-  CheckRecord& record = report_->add(name, kind_name);
-  kind->second.builder(CheckEntry{entry, name, kind_name, window, record}, ctx);
+  CheckRecord& record = report_of(report_, entry, ctx).add(name, kind);
+  builder(CheckEntry{entry, name, kind, window, record}, ctx);
   entry.finish();
-}
-
-void CheckSection::connect(BuildContext& ctx) {
-  ErrorList errors;
-  for (const auto& step : connected_) errors.attempt([&] { step(ctx); });
-  connected_.clear();
-  errors.throw_if_any();
 }
 
 }  // namespace vecusim

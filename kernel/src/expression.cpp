@@ -104,7 +104,8 @@ struct Expression::Impl {
   }
 };
 
-std::optional<Expression::Problem> Expression::problem(std::string_view text, const SignalStore& signals) {
+std::optional<Expression::Problem> Expression::problem(std::string_view text, const SignalStore& signals,
+                                                       const NameFilter& stands_for_signal) {
   if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }))
     return Problem{0, "is empty"};
   // Names first: "no signal 'x'; did you mean 'y'?" says more than muparser's "unexpected token".
@@ -118,12 +119,14 @@ std::optional<Expression::Problem> Expression::problem(std::string_view text, co
     if (after != std::string_view::npos && text[after] == '(')
       return Problem{n.offset,
                      fmt::format("'{}' is no function (functions: abs, min, max, sign, sqrt, exp, log, ...)", name)};
-    if (!signals.find(name)) return Problem{n.offset, signals.why_not_a_signal(name)};
+    if (!signals.find(name) && !(stands_for_signal && stands_for_signal(name)))
+      return Problem{n.offset, signals.why_not_a_signal(name)};
   }
   try {
     double dummy = 0;
     for (const Name& n : names_in(text))
-      if (signals.find(n.text)) parser.DefineVar(std::string(n.text), &dummy);
+      if (signals.find(n.text) || (stands_for_signal && stands_for_signal(n.text)))
+        parser.DefineVar(std::string(n.text), &dummy);
     parser.SetExpr(with_operators(text));
     parser.Eval();
   } catch (const mu::Parser::exception_type& e) {
@@ -188,23 +191,44 @@ std::string Expression::values() const {
   for (std::size_t i = 0; i < impl_->reads.size(); ++i) {
     const PortInfo& info = impl_->signals->info(impl_->reads[i]);
     if (!out.empty()) out += ", ";
-    out += fmt::format("{} = {}", info.name, impl_->slots[i]);
+    // Six digits say what a message needs; an integer's exact value is more.
+    if (info.type == SignalType::real)
+      out += fmt::format("{} = {:.6g}", info.name, impl_->slots[i]);
+    else
+      out += fmt::format("{} = {}", info.name, static_cast<std::int64_t>(impl_->slots[i]));
     if (!info.unit.empty()) out += fmt::format(" {}", info.unit);
   }
   return out;
 }
 
-Expression compile_at(const ConfigTable& entry, std::string_view key, const SignalStore& signals) {
-  const std::string text = entry.get<std::string>(key);
-  const auto p = Expression::problem(text, signals);
-  if (!p) return Expression(text, signals);
+namespace {
+
+[[noreturn]] void fail_at(const ConfigTable& entry, std::string_view key, const std::string& text,
+                          const Expression::Problem& p) {
   // Into the string where the file has it as it is (one line, no escapes): the opening quote
   // and then the text, character for character.
   toml::source_region where = entry.source(key);
   const bool verbatim = where.begin.line == where.end.line && where.end.column > where.begin.column &&
                         static_cast<std::size_t>(where.end.column - where.begin.column) == text.size() + 2;
-  if (verbatim) where.begin.column = static_cast<toml::source_index>(where.begin.column + 1 + p->offset);
-  config_error(where, fmt::format("{}: '{}' {}", entry.what(), key, p->message));
+  if (verbatim) where.begin.column = static_cast<toml::source_index>(where.begin.column + 1 + p.offset);
+  config_error(where, fmt::format("{}: '{}' {}", entry.what(), key, p.message));
+}
+
+}  // namespace
+
+Expression compile_at(const ConfigTable& entry, std::string_view key, const SignalStore& signals) {
+  const std::string text = entry.get<std::string>(key);
+  if (const auto p = Expression::problem(text, signals)) fail_at(entry, key, text, *p);
+  return Expression(text, signals);
+}
+
+std::optional<Expression> compile_at(const ConfigTable& entry, std::string_view key, const SignalStore& signals,
+                                     const Expression::NameFilter& stands_for_signal) {
+  const std::string text = entry.get<std::string>(key);
+  if (const auto p = Expression::problem(text, signals, stands_for_signal)) fail_at(entry, key, text, *p);
+  for (const Name& n : names_in(text))
+    if (!signals.find(n.text) && stands_for_signal && stands_for_signal(n.text)) return std::nullopt;
+  return Expression(text, signals);
 }
 
 }  // namespace vecusim

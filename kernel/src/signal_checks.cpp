@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "vecusim/kind_section.hpp"
 #include "vecusim/system.hpp"
 
 namespace vecusim {
@@ -37,6 +38,7 @@ class Invariant final : public SampledCheck {
 
  private:
   void step(TimePoint t) override {
+    ++steps_;
     const bool bad = condition_.holds() != expected_;
     if (bad && !in_violation_) {
       record().violated(
@@ -51,6 +53,8 @@ class Invariant final : public SampledCheck {
     if (in_violation_) violated_for_ += last_ - since_;
     if (record().violations() > 0)
       record().set_measured(fmt::format("in violation for {} in all", format(violated_for_)));
+    else
+      record().set_measured(fmt::format("{} at all {} steps", expected_ ? "held" : "did not hold", steps_));
   }
 
   CachedCondition condition_;
@@ -58,6 +62,7 @@ class Invariant final : public SampledCheck {
   bool in_violation_ = false;
   TimePoint since_{}, last_{};
   Duration violated_for_{0};
+  std::uint64_t steps_ = 0;
 };
 
 class Eventually final : public SampledCheck {
@@ -205,7 +210,11 @@ void when_signals(CheckSection& section, const CheckEntry& entry, std::vector<st
   section.when_connected([table = entry.table, keys = std::move(keys), install, &record = entry.record,
                           window = entry.window](BuildContext& ctx) {
     std::vector<Expression> compiled;
-    for (const std::string& key : keys) compiled.push_back(compile_at(table, key, ctx.system.signals()));
+    for (const std::string& key : keys) {
+      auto e = compile_unless_left_out(table, key, ctx);
+      if (!e) return;  // it reads a vECU whose code was not loaded (`vecusim check --no-load`)
+      compiled.push_back(std::move(*e));
+    }
     std::vector<std::string> reads;
     for (const Expression& e : compiled)
       for (std::string& name : signal_names(ctx.system.signals(), {&e}))

@@ -30,15 +30,6 @@ struct Change {
   }
 };
 
-// An integer signal's faulted value: computed as a double, rounded to the nearest integer
-// and held to the int64 range (the change's keys are finite, so the double is too).
-std::int64_t to_integer(double v) noexcept {
-  constexpr double two_to_63 = 9223372036854775808.0;
-  if (v >= two_to_63) return INT64_MAX;
-  if (v < -two_to_63) return INT64_MIN;
-  return std::llround(v);
-}
-
 class SignalFault final : public ConnectionFilter {
  public:
   SignalFault(const Kernel& kernel, Duration macro_step, FaultWindow window, SignalType type, Change change,
@@ -57,7 +48,7 @@ class SignalFault final : public ConnectionFilter {
     const std::uint64_t changed =
         type_ == SignalType::real
             ? to_bits(change_(from_bits<double>(bits), random_))
-            : to_bits(to_integer(change_(static_cast<double>(from_bits<std::int64_t>(bits)), random_)));
+            : to_bits(round_to_integer(change_(static_cast<double>(from_bits<std::int64_t>(bits)), random_)));
     if (changed != bits) count(now);
     return changed;
   }

@@ -12,17 +12,8 @@
 namespace vecusim {
 namespace {
 
-// An integer signal's value: computed as a double, rounded to the nearest integer (halves
-// away from zero) and held to the int64 range, as signal faults do.
-std::int64_t to_integer(double v) noexcept {
-  constexpr double two_to_63 = 9223372036854775808.0;
-  if (v >= two_to_63) return INT64_MAX;
-  if (v < -two_to_63) return INT64_MIN;
-  return std::llround(v);
-}
-
 std::uint64_t bits_of(double v, SignalType type) noexcept {
-  return type == SignalType::integer ? to_bits(to_integer(v)) : to_bits(v);
+  return type == SignalType::integer ? to_bits(round_to_integer(v)) : to_bits(v);
 }
 
 double value_of(std::uint64_t bits, SignalType type) noexcept {

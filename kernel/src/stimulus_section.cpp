@@ -91,44 +91,18 @@ void StimulusReport::after_commit() {
 
 void StimulusReport::report(nlohmann::json& summary) const {
   nlohmann::json stimuli = nlohmann::json::object();
-  for (const StimulusRecord& r : records_) {
-    const bool applied = r.count() > 0;
-    stimuli[r.name()] = {{"kind", r.kind()},
-                         {"target", r.target()},
-                         {"applied", r.count()},
-                         {"first_s", applied ? nlohmann::json(to_seconds(r.first())) : nlohmann::json(nullptr)},
-                         {"last_s", applied ? nlohmann::json(to_seconds(r.last())) : nlohmann::json(nullptr)}};
-  }
+  for (const StimulusRecord& r : records_) stimuli[r.name()] = to_json(r, "applied");
   summary["stimuli"] = std::move(stimuli);
 }
 
-std::string StimulusReport::summary_text() const {
-  if (records_.empty()) return {};
-  std::string out = fmt::format("stimuli: {}\n", records_.size());
-  out += fmt::format("  {:<20} {:<16} {:>9} {:>12} {:>12}  {}\n", "name", "kind", "applied", "first", "last", "target");
-  for (const StimulusRecord& r : records_) {
-    const bool applied = r.count() > 0;
-    out += fmt::format("  {:<20} {:<16} {:>9} {:>12} {:>12}  {}\n", r.name(), r.kind(), r.count(),
-                       applied ? format(r.first()) : "-", applied ? format(r.last()) : "-", r.target());
-  }
-  return out;
-}
+std::string StimulusReport::summary_text() const { return activity_table("stimuli", "applied", records_); }
 
 // ---- StimulusSection --------------------------------------------------------------------
 
-void StimulusSection::add_kind(std::string kind, std::string description, StimulusBuilder builder) {
-  kinds_.insert_or_assign(std::move(kind), Kind{std::move(description), std::move(builder)});
-}
-
-void StimulusSection::begin(BuildContext& /*ctx*/) {
+void StimulusSection::begin(BuildContext& ctx) {
+  KindSection::begin(ctx);
   report_ = nullptr;
-  names_.clear();
-  connected_.clear();
   conditions_.clear();
-}
-
-void StimulusSection::when_connected(std::function<void(BuildContext& ctx)> step) {
-  connected_.push_back(std::move(step));
 }
 
 void StimulusSection::install(StimulusRecord& record, std::unique_ptr<Stimulus> stimulus) {
@@ -136,19 +110,9 @@ void StimulusSection::install(StimulusRecord& record, std::unique_ptr<Stimulus> 
 }
 
 void StimulusSection::build(const ConfigTable& entry, BuildContext& ctx) {
-  const std::string name = entry.get<std::string>("name");
-  entry.require(!name.empty(), "name", "must not be empty");
-  if (const auto first = names_.find(name); first != names_.end())
-    entry.fail("name", fmt::format("is '{}', which names the stimulus at {} already", name, to_string(first->second)));
-  names_.emplace(name, entry.source("name"));
-
-  const std::string kind_name = entry.get<std::string>("kind");
-  const auto kind = kinds_.find(kind_name);
-  if (kind == kinds_.end()) {
-    std::vector<std::pair<std::string, std::string>> described;
-    for (const auto& [n, k] : kinds_) described.emplace_back(n, k.description);
-    entry.fail("kind", unknown_kind_of("stimulus", kind_name, described));
-  }
+  const std::string name = read_name(entry);
+  std::string kind_name;
+  const StimulusBuilder& builder = read_kind(entry, kind_name);
 
   // When: `when` (a trigger), or `at` (an instant), or `from` / `until` (a window), each
   // excluding the others, so that an entry means one thing.
@@ -178,31 +142,20 @@ void StimulusSection::build(const ConfigTable& entry, BuildContext& ctx) {
   const std::optional<bool> repeat = entry.get_optional<bool>("repeat");
   if (repeat && !triggered) entry.fail("repeat", "needs 'when': only a stimulus with a condition repeats");
 
-  if (report_ == nullptr) {
-    if (ctx.system.find("stimuli") != nullptr)
-      entry.fail("a component is named 'stimuli', which is the name of the run's stimuli");
-    report_ = &ctx.system.emplace<StimulusReport>();
-  }
-  StimulusRecord& record = report_->add(name, kind_name, {});
-  kind->second.builder(StimulusEntry{entry, name, kind_name, at, window, triggered, record}, ctx);
+  StimulusRecord& record = report_of(report_, entry, ctx).add(name, kind_name, {});
+  builder(StimulusEntry{entry, name, kind_name, at, window, triggered, record}, ctx);
   if (triggered) conditions_.push_back({entry, &record, repeat.value_or(false)});
   entry.finish();
 }
 
 void StimulusSection::connect(BuildContext& ctx) {
   ErrorList errors;
-  for (const auto& step : connected_) errors.attempt([&] { step(ctx); });
-  connected_.clear();
-  // A component left out because its code was not loaded has no known ports: a condition
-  // that cannot be compiled may name one of them, so it is not an error here.
-  const bool ports_unknown = std::any_of(ctx.left_out.begin(), ctx.left_out.end(),
-                                         [](const LeftOut& l) { return l.reason == LeftOut::Reason::code_not_loaded; });
+  errors.attempt([&] { KindSection::connect(ctx); });
   for (const Condition& c : conditions_)
     errors.attempt([&] {
-      if (ports_unknown && Expression::problem(c.table.get<std::string>("when"), ctx.system.signals())) return;
-      Expression condition = compile_at(c.table, "when", ctx.system.signals());
+      auto condition = compile_unless_left_out(c.table, "when", ctx);
       // Without its run-time part the entry failed, and its error is reported already.
-      if (report_->installed(*c.record)) report_->watch(*c.record, std::move(condition), c.repeat);
+      if (condition && report_->installed(*c.record)) report_->watch(*c.record, std::move(*condition), c.repeat);
     });
   conditions_.clear();
   errors.throw_if_any();

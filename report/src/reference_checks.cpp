@@ -9,6 +9,7 @@
 
 #include "vecusim/error.hpp"
 #include "vecusim/expression.hpp"
+#include "vecusim/kind_section.hpp"
 #include "vecusim/report/run_signals.hpp"
 #include "vecusim/signal_checks.hpp"
 #include "vecusim/system.hpp"
@@ -78,12 +79,12 @@ class Within final : public SampledCheck {
     seen_ = true;
     const bool outside = !(delta <= band);
     if (outside && !outside_)
-      record().violated(t, fmt::format("|{} - reference| = {} > {} (reference {}; {})", value_.text(), delta, band, *r,
-                                       value_.values()));
+      record().violated(t, fmt::format("|{} - reference| = {:.6g} > {:.6g} (reference {:.6g}; {})", value_.text(),
+                                       delta, band, *r, value_.values()));
     outside_ = outside;
   }
   void settle(std::optional<TimePoint> /*last*/) override {
-    if (seen_) record().set_measured(fmt::format("max |difference| {} at {} s", worst_, format_seconds(worst_at_)));
+    if (seen_) record().set_measured(fmt::format("max |difference| {:.6g} at {} s", worst_, format_seconds(worst_at_)));
   }
 
   Expression value_;
@@ -135,14 +136,18 @@ void register_reference_check_kinds(CheckSection& section) {
         }
         section.when_connected(
             [t, column, tolerance, relative, &record = e.record, window = e.window](BuildContext& ctx) {
-              Expression value = compile_at(t, "signal", ctx.system.signals());
+              auto compiled = compile_unless_left_out(t, "signal", ctx);
+              if (!compiled) return;  // it reads a vECU whose code was not loaded (`vecusim check --no-load`)
+              Expression value = std::move(*compiled);
               std::vector<std::string> reads = signal_names(ctx.system.signals(), {&value});
               std::optional<Within::Reference> reference;
               if (column) {
                 reads.push_back(fmt::format("reference {}", column->name()));
                 reference.emplace(std::in_place_type<RecordedColumn>, std::move(*column));
               } else {
-                Expression r = compile_at(t, "reference", ctx.system.signals());
+                auto compiled_reference = compile_unless_left_out(t, "reference", ctx);
+                if (!compiled_reference) return;
+                Expression r = std::move(*compiled_reference);
                 for (std::string& n : signal_names(ctx.system.signals(), {&r}))
                   if (std::find(reads.begin(), reads.end(), n) == reads.end()) reads.push_back(std::move(n));
                 reference.emplace(std::in_place_type<Expression>, std::move(r));

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "checks_section.hpp"
 #include "html_page.hpp"
 #include "report_sections.hpp"
 #include "vecusim/error.hpp"
@@ -59,8 +60,9 @@ std::string run_report_html(const std::filesystem::path& dir, const RunReportOpt
   const nlohmann::json summary =
       std::filesystem::exists(summary_file) ? read_json(summary_file) : nlohmann::json::object();
   std::string body = summary_section(summary);
+  body += checks_section(summary);  // first after the summary: whether the run passed is what a test run is for
   body += faults_section(summary);
-  if (run_signals_file(dir)) body += signals_section(dir, options);
+  if (run_signals_file(dir)) body += signals_section(dir, options, check_marks(summary));
   if (std::filesystem::exists(dir / "can_frames.csv")) body += frames_section(dir / "can_frames.csv", summary, options);
   return html_page(fmt::format("vecusim run: {}", summary.value("scenario", dir.filename().string())), body);
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "checks_section.hpp"
 #include "report_sections.hpp"
 #include "vecusim/report/column_reducer.hpp"
 #include "vecusim/report/signal_stream.hpp"
@@ -22,6 +23,11 @@ const ChartStyle signal_style{"", "time [s]", "", 760, 200};
 }  // namespace
 
 std::string signals_section(const std::filesystem::path& dir, const RunReportOptions& options) {
+  return signals_section(dir, options, {});
+}
+
+std::string signals_section(const std::filesystem::path& dir, const RunReportOptions& options,
+                            std::span<const CheckMark> marks) {
   const std::unique_ptr<SignalStream> stream = SignalStream::open(dir);
   std::vector<SignalChart> charts;
   for (const std::string& name : options.signals.empty() ? stream->names() : options.signals)
@@ -56,7 +62,9 @@ std::string signals_section(const std::filesystem::path& dir, const RunReportOpt
     ChartStyle style = signal_style;
     style.title = c.name;
     style.y_label = stream->units()[*c.column];
-    html += "<figure>" + line_chart(std::span(&s, 1), time_axis, c.reducer->y_range(), style) + "</figure>\n";
+    const ChartMarks m = chart_marks(marks, c.name);
+    html += "<figure>" + line_chart(std::span(&s, 1), time_axis, c.reducer->y_range(), style, m.markers) +
+            m.caption_html + "</figure>\n";
   }
   return html;
 }

@@ -12,6 +12,8 @@ namespace {
 constexpr std::array<std::string_view, 8> palette{"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                                   "#9467bd", "#8c564b", "#e377c2", "#17becf"};
 constexpr int margin_left = 64, margin_right = 16, margin_top = 28, margin_bottom = 40;
+// Black and dashed: no series has it, and it still stands out from the curves in greyscale.
+constexpr std::string_view marker_colour = "#000000";
 
 std::string tick_label(double v, double step) {
   if (std::abs(v) < step * 1e-9) v = 0;
@@ -115,7 +117,8 @@ std::string line_chart(std::span<const Series> series, const ChartStyle& style) 
   return line_chart(reduced, xr, yr, style);
 }
 
-std::string line_chart(std::span<const ReducedSeries> series, ValueRange xr, ValueRange yr, const ChartStyle& style) {
+std::string line_chart(std::span<const ReducedSeries> series, ValueRange xr, ValueRange yr, const ChartStyle& style,
+                       std::span<const Marker> markers) {
   xr.settle();
   yr.settle();
   const double pad = (yr.high - yr.low) * 0.05;
@@ -134,6 +137,17 @@ std::string line_chart(std::span<const ReducedSeries> series, ValueRange xr, Val
     }
     svg += fmt::format(R"(<polyline fill="none" stroke="{}" stroke-width="1.3" points="{}"/>)",
                        palette[k % palette.size()], points);
+  }
+  for (const Marker& m : markers) {
+    if (!(m.x >= f.x0 && m.x <= f.x1)) continue;  // NaN too
+    // The line is thin and dashed; a wide transparent one over it is what the pointer finds,
+    // so that the tooltip shows near the line and in its gaps too.
+    const double x = f.px(m.x);
+    svg += fmt::format(R"(<g class="marker" data-t="{}"><title>{}</title>)", m.x, escape_html(m.label));
+    svg += fmt::format(R"(<line x1="{:.1f}" y1="{}" x2="{:.1f}" y2="{}" stroke="{}" stroke-dasharray="4 3"/>)", x,
+                       f.top, x, f.bottom, marker_colour);
+    svg += fmt::format(R"(<line x1="{:.1f}" y1="{}" x2="{:.1f}" y2="{}" stroke="transparent" stroke-width="7"/></g>)",
+                       x, f.top, x, f.bottom);
   }
   if (series.size() > 1) {
     int x = f.left + 8;

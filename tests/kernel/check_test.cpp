@@ -91,6 +91,7 @@ TEST(SignalChecks, AlwaysCountsEachRunOfStepsWhereTheConditionFailsOnce) {
   EXPECT_EQ(times_ms(gaps), (std::vector<double>{3, 7}));
   EXPECT_EQ(gaps.message(), "at 0.003 s: does not hold (c.n = 3) (2 violations); in violation for 2ms in all");
   EXPECT_EQ(run.record("holds").verdict(), Verdict::pass);
+  EXPECT_EQ(run.record("holds").message(), "held at all 21 steps");  // the commits at 0, 1, ..., 20 ms
   EXPECT_EQ(run.report().verdict(), Verdict::fail);
 }
 

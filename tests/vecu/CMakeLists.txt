@@ -30,6 +30,7 @@ add_dependencies(vecu_host_tests vecu_test_plugins hello_vecu recuperation_contr
 vecusim_add_test(vecu_fault_tests SOURCES vecu_faults_test.cpp LIBS vecusim::vecu vecusim::plants vecusim::bus nlohmann_json::nlohmann_json LABEL integration)
 target_compile_definitions(vecu_fault_tests PRIVATE ${vecu_test_definitions})
 add_dependencies(vecu_fault_tests vecu_test_plugins)
+target_sources(vecu_fault_tests PRIVATE vecu_checks_test.cpp)
 
 # A category-2 vECU's Com configuration from the bus's DBC; the run uses the example plug-in
 # brake_actuation from the build's lib folder.

@@ -1,6 +1,8 @@
 // The vECU host's [[check]] kinds: reading their keys, and the checks at run time.
 #include "vecusim/vecu/vecu_checks.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "vecu_lookup.hpp"
@@ -10,38 +12,40 @@
 namespace vecusim::vecu {
 namespace {
 
-// vecu-overrun: the overrun times the OS recorded, those in the window.
+// vecu-overrun: the overruns the OS counts, looked at every macro step. Their times are
+// those the OS recorded (the first max_recorded_overruns of a task); after those, the time of
+// the step that saw them.
 class NoOverrun final : public SampledCheck {
  public:
   NoOverrun(TimeWindow window, CheckRecord& record, const VecuComponent& vecu, std::optional<std::uint32_t> task)
       : SampledCheck(window, record), vecu_(vecu), task_(task) {}
 
  private:
-  void step(TimePoint /*t*/) override {}
-  void settle(std::optional<TimePoint> /*last*/) override {
-    struct Overrun {
-      TimePoint at;
-      std::uint32_t task;
-    };
-    std::vector<Overrun> overruns;
-    std::uint64_t unrecorded = 0;
+  void step(TimePoint t) override {
     const auto& stats = vecu_.scheduler().stats();
+    if (seen_.empty()) {  // the window's first step: what came before is not this check's
+      for (const auto& s : stats) seen_.push_back(s.overruns);
+      return;
+    }
     for (std::uint32_t k = 0; k < stats.size(); ++k) {
       if (task_ && *task_ != k) continue;
-      for (TimePoint t : stats[k].overrun_times)
-        if (window().contains(t)) overruns.push_back({t, k});
-      unrecorded += stats[k].overruns - stats[k].overrun_times.size();
+      for (; seen_[k] < stats[k].overruns; ++seen_[k]) {
+        const bool kept = seen_[k] < stats[k].overrun_times.size();
+        record().violated(kept ? stats[k].overrun_times[seen_[k]] : t,
+                          fmt::format("task '{}' of vECU '{}' was activated before its last activation ended{}",
+                                      vecu_.scheduler().tasks()[k].name, vecu_.name(),
+                                      kept ? "" : " (seen at this step; the OS kept no time)"));
+      }
     }
-    std::stable_sort(overruns.begin(), overruns.end(), [](const Overrun& a, const Overrun& b) { return a.at < b.at; });
-    for (const Overrun& o : overruns)
-      record().violated(o.at, fmt::format("task '{}' of vECU '{}' was activated before its last activation ended",
-                                          vecu_.scheduler().tasks()[o.task].name, vecu_.name()));
-    if (unrecorded > 0)
-      record().set_measured(fmt::format("and {} overruns more, whose times the OS did not keep", unrecorded));
+  }
+  void settle(std::optional<TimePoint> last) override {
+    if (last && window().contains(*last)) step(*last);  // what the last tasks did after the last commit
+    if (record().violations() == 0) record().set_measured("no overrun");
   }
 
   const VecuComponent& vecu_;
   std::optional<std::uint32_t> task_;
+  std::vector<std::uint64_t> seen_;  // per task: the overruns counted so far
 };
 
 // vecu-executions: completions of a task between the first step at or after `from` and the
@@ -76,7 +80,7 @@ class Executions final : public SampledCheck {
     const std::string text = fmt::format("{} ran {} times", what_, count_);
     if (count_ < min_ || count_ > max_)
       record().violated(
-          last.value_or(window().from),
+          std::min(last.value_or(window().from), until_),  // when the count was final, as `eventually`
           fmt::format("{}, not {}", text,
                       max_ == UINT64_MAX ? fmt::format("at least {}", min_) : fmt::format("{} to {}", min_, max_)));
     else

@@ -35,6 +35,7 @@
 
 #include "vecusim/component.hpp"
 #include "vecusim/config.hpp"
+#include "vecusim/kind_section.hpp"
 #include "vecusim/observer.hpp"
 #include "vecusim/scenario.hpp"
 #include "vecusim/time.hpp"
@@ -146,30 +147,14 @@ class CheckReport : public Component {
   std::deque<CheckRecord> records_;  // a deque: the records' addresses stay valid
 };
 
-class CheckSection : public SectionBuilder {
+class CheckSection : public KindSection<CheckBuilder> {
  public:
-  /// The kind `kind` ("always"), with a line for the error that lists the kinds.
-  void add_kind(std::string kind, std::string description, CheckBuilder builder);
-
   std::string_view key() const override { return "check"; }
   void begin(BuildContext& ctx) override;
   void build(const ConfigTable& entry, BuildContext& ctx) override;
-  /// Runs the steps given to when_connected(), in the order they were given.
-  void connect(BuildContext& ctx) override;
-
-  /// For a builder whose target exists only once the ports are declared and connected (a
-  /// signal): `step` runs in connect(). An error it throws is reported with the others.
-  void when_connected(std::function<void(BuildContext& ctx)> step);
 
  private:
-  struct Kind {
-    std::string description;
-    CheckBuilder builder;
-  };
-  std::map<std::string, Kind, std::less<>> kinds_;
-  CheckReport* report_ = nullptr;
-  std::map<std::string, toml::source_region, std::less<>> names_;
-  std::vector<std::function<void(BuildContext&)>> connected_;
+  CheckReport* report_ = nullptr;  // made by the first entry of a build
 };
 
 }  // namespace vecusim

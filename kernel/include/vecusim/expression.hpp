@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -43,8 +44,14 @@ class Expression {
   Expression(Expression&&) noexcept;
   Expression& operator=(Expression&&) noexcept;
 
-  /// The problem of `text`, if it has one: every name must be a signal of `signals`.
-  static std::optional<Problem> problem(std::string_view text, const SignalStore& signals);
+  /// Names that are no signal of the store but stand for one whose ports are not known
+  /// (a vECU's, when its code is not loaded): accepted, so that the rest is still checked.
+  using NameFilter = std::function<bool(std::string_view name)>;
+
+  /// The problem of `text`, if it has one: every name must be a signal of `signals` (or
+  /// one that `stands_for_signal` accepts).
+  static std::optional<Problem> problem(std::string_view text, const SignalStore& signals,
+                                        const NameFilter& stands_for_signal = {});
 
   /// The value with the signals' values now.
   double evaluate() const;
@@ -69,5 +76,9 @@ class Expression {
 /// (bad_scenario) that points into the string where it can (at its first character
 /// otherwise): "file:12:17: error: [[check]] 'x': key 'condition': no signal ...".
 Expression compile_at(const ConfigTable& entry, std::string_view key, const SignalStore& signals);
+/// The same, for a build that left components out: a name `stands_for_signal` accepts is
+/// taken as a signal, and an expression that reads one is checked but not compiled (nullopt).
+std::optional<Expression> compile_at(const ConfigTable& entry, std::string_view key, const SignalStore& signals,
+                                     const Expression::NameFilter& stands_for_signal);
 
 }  // namespace vecusim

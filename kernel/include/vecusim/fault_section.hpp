@@ -30,8 +30,10 @@
 #include <string_view>
 #include <vector>
 
+#include "vecusim/activity_record.hpp"
 #include "vecusim/component.hpp"
 #include "vecusim/config.hpp"
+#include "vecusim/kind_section.hpp"
 #include "vecusim/scenario.hpp"
 #include "vecusim/time.hpp"
 
@@ -41,31 +43,10 @@ namespace vecusim {
 using FaultWindow = TimeWindow;
 
 /// How often one fault fired, and when.
-class FaultRecord {
+class FaultRecord : public ActivityRecord {
  public:
-  FaultRecord(std::string name, std::string kind, std::string target)
-      : name_(std::move(name)), kind_(std::move(kind)), target_(std::move(target)) {}
-
-  const std::string& name() const noexcept { return name_; }
-  const std::string& kind() const noexcept { return kind_; }
-  /// What it hits, in words ("bus chassis, id 0x101").
-  const std::string& target() const noexcept { return target_; }
-  /// For the kind's builder, which finds out what the entry selects after the record is made.
-  void set_target(std::string target) { target_ = std::move(target); }
-
-  void fired(TimePoint t) noexcept {
-    if (count_ == 0) first_ = t;
-    last_ = t;
-    ++count_;
-  }
-  std::uint64_t count() const noexcept { return count_; }
-  TimePoint first() const noexcept { return first_; }
-  TimePoint last() const noexcept { return last_; }
-
- private:
-  std::string name_, kind_, target_;
-  std::uint64_t count_ = 0;
-  TimePoint first_{}, last_{};
+  using ActivityRecord::ActivityRecord;
+  void fired(TimePoint t) noexcept { note(t); }
 };
 
 /// One [[fault]] entry, as its kind's builder gets it: the common keys read already.
@@ -98,31 +79,14 @@ class FaultReport : public Component {
   std::deque<FaultRecord> records_;  // a deque: the records' addresses stay valid
 };
 
-class FaultSection : public SectionBuilder {
+class FaultSection : public KindSection<FaultBuilder> {
  public:
-  /// The kind `kind` ("can-loss"), with a line for the error that lists the kinds.
-  void add_kind(std::string kind, std::string description, FaultBuilder builder);
-
   std::string_view key() const override { return "fault"; }
   void begin(BuildContext& ctx) override;
   void build(const ConfigTable& entry, BuildContext& ctx) override;
-  /// Runs the steps given to when_connected(), in the order they were given.
-  void connect(BuildContext& ctx) override;
-
-  /// For a builder whose target exists only once the ports are declared and connected (a
-  /// signal): `step` runs in connect(), after every other section's. An error it throws is
-  /// reported with those of the other faults.
-  void when_connected(std::function<void(BuildContext& ctx)> step);
 
  private:
-  struct Kind {
-    std::string description;
-    FaultBuilder builder;
-  };
-  std::map<std::string, Kind, std::less<>> kinds_;
-  FaultReport* report_ = nullptr;                                  // made by the first entry of a build
-  std::map<std::string, toml::source_region, std::less<>> names_;  // where each fault of this build is named
-  std::vector<std::function<void(BuildContext&)>> connected_;
+  FaultReport* report_ = nullptr;  // made by the first entry of a build
 };
 
 }  // namespace vecusim

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <functional>
@@ -68,6 +69,15 @@ constexpr T from_bits(std::uint64_t bits) noexcept {
     return static_cast<std::int64_t>(bits);
   else
     return bits != 0;
+}
+
+/// A value computed as a double for an integer signal (a fault's, a stimulus's): rounded to
+/// the nearest integer, halves away from zero, and held to the int64 range. NaN gives 0.
+inline std::int64_t round_to_integer(double v) noexcept {
+  constexpr double two_to_63 = 9223372036854775808.0;
+  if (v >= two_to_63) return INT64_MAX;
+  if (v < -two_to_63) return INT64_MIN;
+  return v == v ? std::llround(v) : 0;
 }
 
 /// The index of a port's slot in its SignalStore.

@@ -37,39 +37,21 @@
 #include <string_view>
 #include <vector>
 
+#include "vecusim/activity_record.hpp"
 #include "vecusim/component.hpp"
 #include "vecusim/config.hpp"
 #include "vecusim/expression.hpp"
+#include "vecusim/kind_section.hpp"
 #include "vecusim/scenario.hpp"
 #include "vecusim/time.hpp"
 
 namespace vecusim {
 
 /// How often one stimulus acted, and when: macro steps for a signal, frames for a bus.
-class StimulusRecord {
+class StimulusRecord : public ActivityRecord {
  public:
-  StimulusRecord(std::string name, std::string kind, std::string target)
-      : name_(std::move(name)), kind_(std::move(kind)), target_(std::move(target)) {}
-
-  const std::string& name() const noexcept { return name_; }
-  const std::string& kind() const noexcept { return kind_; }
-  /// What it drives, in words ("g.u (input, from src.y)").
-  const std::string& target() const noexcept { return target_; }
-  void set_target(std::string target) { target_ = std::move(target); }
-
-  void applied(TimePoint t) noexcept {
-    if (count_ == 0) first_ = t;
-    last_ = t;
-    ++count_;
-  }
-  std::uint64_t count() const noexcept { return count_; }
-  TimePoint first() const noexcept { return first_; }
-  TimePoint last() const noexcept { return last_; }
-
- private:
-  std::string name_, kind_, target_;
-  std::uint64_t count_ = 0;
-  TimePoint first_{}, last_{};
+  using ActivityRecord::ActivityRecord;
+  void applied(TimePoint t) noexcept { note(t); }
 };
 
 /// The run-time part of one stimulus, owned by the run's StimulusReport.
@@ -163,11 +145,8 @@ class StimulusReport : public Component {
   ComponentContext* ctx_ = nullptr;
 };
 
-class StimulusSection : public SectionBuilder {
+class StimulusSection : public KindSection<StimulusBuilder> {
  public:
-  /// The kind `kind` ("set"), with a line for the error that lists the kinds.
-  void add_kind(std::string kind, std::string description, StimulusBuilder builder);
-
   std::string_view key() const override { return "stimulus"; }
   void begin(BuildContext& ctx) override;
   void build(const ConfigTable& entry, BuildContext& ctx) override;
@@ -175,28 +154,18 @@ class StimulusSection : public SectionBuilder {
   /// the `when` conditions (the signals exist now).
   void connect(BuildContext& ctx) override;
 
-  /// For a builder whose target exists only once the ports are declared and connected: `step`
-  /// runs in connect(). An error it throws is reported with those of the other stimuli.
-  void when_connected(std::function<void(BuildContext& ctx)> step);
   /// Puts the run-time part of the stimulus of `record` in place (in a builder or a step).
   void install(StimulusRecord& record, std::unique_ptr<Stimulus> stimulus);
   /// The component of this build's stimuli (there from the first entry on).
   StimulusReport& report() { return *report_; }
 
  private:
-  struct Kind {
-    std::string description;
-    StimulusBuilder builder;
-  };
   struct Condition {
     ConfigTable table;  // a view of the scenario's document, which outlives the build
     StimulusRecord* record;
     bool repeat;
   };
-  std::map<std::string, Kind, std::less<>> kinds_;
   StimulusReport* report_ = nullptr;
-  std::map<std::string, toml::source_region, std::less<>> names_;
-  std::vector<std::function<void(BuildContext&)>> connected_;
   std::vector<Condition> conditions_;
 };
 

@@ -77,6 +77,13 @@ struct NodeErrorHistory {
   std::uint32_t bus_off = 0;        ///< times it went bus-off
   std::uint32_t recovered = 0;      ///< times it became error-active again (from passive or bus-off)
   TimePoint first_error_passive{}, first_bus_off{}, last_recovered{};
+  /// Each change of its error state, in time order: the first max_recorded_changes.
+  struct Change {
+    TimePoint at;
+    ErrorState state;  ///< the state it changed to
+  };
+  static constexpr std::size_t max_recorded_changes = 100;
+  std::vector<Change> changes;
 };
 
 /// A bus's errors so far.

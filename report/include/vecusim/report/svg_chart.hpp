@@ -38,9 +38,21 @@ struct ReducedSeries {
 };
 /// The pixel columns of a chart's plot area, which its series are reduced to.
 int plot_columns(const ChartStyle& style);
+
+/// A moment to point at on a line chart (a check's violation): a thin dashed vertical line
+/// across the plot, over the curves, in a colour no series has, with `label` as its
+/// tooltip: `<g class="marker" data-t="x"><title>label</title>...</g>`, data-t giving `x`
+/// exactly. Markers outside the x range are not drawn.
+struct Marker {
+  double x = 0;
+  std::string label;
+};
+
 /// The same chart from reduced series: `x` is the range they were reduced over, `y` the
-/// range of their values (ColumnReducer::y_range()).
-std::string line_chart(std::span<const ReducedSeries> series, ValueRange x, ValueRange y, const ChartStyle& style);
+/// range of their values (ColumnReducer::y_range()). Without markers the SVG is what it was
+/// before markers existed (reports are compared byte for byte).
+std::string line_chart(std::span<const ReducedSeries> series, ValueRange x, ValueRange y, const ChartStyle& style,
+                       std::span<const Marker> markers = {});
 
 /// A histogram: `counts[i]` values fell in [edges[i], edges[i+1]).
 std::string histogram_chart(std::span<const double> edges, std::span<const std::size_t> counts,
