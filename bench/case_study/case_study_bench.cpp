@@ -9,7 +9,8 @@
 //   2  signals.mf4 in place of signals.csv (the signals' binary values), can_frames.csv;
 //   3  signals.mf4 alone.
 // Counter realtime_factor: simulated seconds per CPU second.
-// Target: SiL >= 2000x real time on one core.
+// Target: SiL >= 2000x real time on one core; SiL with ten checks (BM_CaseStudySilChecks) at
+// least 90 % of SiL's speed.
 //
 //   build/bin/case_study_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <time.h>
@@ -76,9 +77,15 @@ void run_case_study(benchmark::State& state, const char* file) {
 
 void BM_CaseStudyMil(benchmark::State& state) { run_case_study(state, "recuperation_mil.toml"); }
 void BM_CaseStudySil(benchmark::State& state) { run_case_study(state, "recuperation_sil.toml"); }
+// The SiL run with ten checks evaluated while it goes (bench/case_study/sil_ten_checks.toml).
+// Target: at least 90 % of BM_CaseStudySil's speed.
+void BM_CaseStudySilChecks(benchmark::State& state) {
+  run_case_study(state, "../bench/case_study/sil_ten_checks.toml");
+}
 
 BENCHMARK(BM_CaseStudyMil)->ArgName("recorded")->DenseRange(0, 2)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CaseStudySil)->ArgName("recorded")->DenseRange(0, 3)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CaseStudySilChecks)->ArgName("recorded")->Arg(0)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

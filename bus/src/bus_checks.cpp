@@ -21,7 +21,8 @@ using detail::id_text;
 // A check that sees every frame of its bus as it ends, and each macro step.
 class FrameCheck : public SampledCheck {
  public:
-  FrameCheck(TimeWindow window, CheckRecord& record, CanBusComponent& bus) : SampledCheck(window, record), bus_(bus) {
+  FrameCheck(TimeWindow window, CheckRecord& record, CanBusComponent& bus)
+      : SampledCheck(window, record, false), bus_(bus) {
     bus.bus().add_observer(FrameHandler::member<&FrameCheck::on_frame>(this));
   }
 
@@ -29,7 +30,6 @@ class FrameCheck : public SampledCheck {
   virtual void frame(const Transmission& t) = 0;
   /// Which frames frame() gets: by default those that end in the window.
   virtual bool accepts(const Transmission& t) const { return window().contains(t.end); }
-  void step(TimePoint /*t*/) override {}
   CanBusComponent& bus() noexcept { return bus_; }
 
  private:
@@ -44,13 +44,18 @@ class ResponseBound final : public FrameCheck {
  public:
   ResponseBound(TimeWindow window, CheckRecord& record, CanBusComponent& bus, std::map<std::uint64_t, Duration> bounds,
                 std::string bound_name)
-      : FrameCheck(window, record, bus), bounds_(std::move(bounds)), bound_name_(std::move(bound_name)) {}
+      : FrameCheck(window, record, bus),
+        bounds_(std::move(bounds)),
+        flat_(bounds_.begin(), bounds_.end()),
+        bound_name_(std::move(bound_name)) {}
 
  private:
   static std::uint64_t key(CanId id) noexcept { return (std::uint64_t{id.extended} << 32) | id.value; }
   void frame(const Transmission& t) override {
-    const auto bound = bounds_.find(key(t.frame.id));
-    if (bound == bounds_.end()) return;
+    // A search of a few identifiers (mostly one), every frame: a flat list beats the map.
+    const std::uint64_t k = key(t.frame.id);
+    const auto bound = std::find_if(flat_.begin(), flat_.end(), [k](const auto& b) { return b.first == k; });
+    if (bound == flat_.end()) return;
     ++frames_;
     const Duration response = t.response_time();
     if (response > worst_) {
@@ -76,6 +81,7 @@ class ResponseBound final : public FrameCheck {
   }
 
   std::map<std::uint64_t, Duration> bounds_;
+  std::vector<std::pair<std::uint64_t, Duration>> flat_;  // bounds_, to search at each frame
   std::string bound_name_;
   std::uint64_t frames_ = 0;
   Duration worst_{0};
@@ -83,47 +89,27 @@ class ResponseBound final : public FrameCheck {
   CanId worst_id_{};
 };
 
-// can-drops: the dropped counters, looked at every macro step.
+// can-drops: the drops the bus's statistics keep with their times, read at the end of the run.
 class NoDrops final : public SampledCheck {
  public:
   NoDrops(TimeWindow window, CheckRecord& record, CanBusComponent& bus, std::optional<CanId> id)
-      : SampledCheck(window, record), bus_(bus), id_(id) {}
+      : SampledCheck(window, record, false), bus_(bus), id_(id) {}
 
  private:
-  std::uint64_t dropped() const {
-    if (!id_) return bus_.bus().dropped();
-    for (const IdStatistics& s : bus_.bus().id_statistics())
-      if (s.id == *id_) return s.dropped;
-    return 0;
-  }
-  void step(TimePoint t) override {
-    // The per-identifier count is a search: read it only when the bus's total moved.
-    const std::uint64_t total = bus_.bus().dropped();
-    if (!started_) {
-      // The first step of the window: drops before it are not this check's.
-      started_ = true;
-      seen_total_ = total;
-      before_ = dropped();
-      return;
-    }
-    if (total == seen_total_) return;
-    seen_total_ = total;
-    const std::uint64_t now = dropped();
-    if (now > counted_ + before_) {
-      record().violated(t,
-                        fmt::format("{} frame{} dropped{} by a full transmit queue", now - counted_ - before_,
-                                    now - counted_ - before_ == 1 ? "" : "s", id_ ? " (" + id_text(*id_) + ")" : ""));
-      counted_ = now - before_;
-    }
-  }
   void settle(std::optional<TimePoint> /*last*/) override {
-    record().set_measured(counted_ > 0 ? fmt::format("{} frames dropped in all", counted_) : "no frame dropped");
+    const BusStatistics& statistics = bus_.bus().statistics();
+    for (const BusStatistics::Drop& d : statistics.drops())
+      if (window().contains(d.at) && (!id_ || d.id == *id_))
+        record().violated(d.at, fmt::format("a frame {} was dropped by a full transmit queue", id_text(d.id)));
+    if (statistics.drops().size() == BusStatistics::max_recorded_drops)
+      record().set_measured(fmt::format("{} frames dropped on the bus in all; the times of the first {} are kept",
+                                        statistics.dropped(), BusStatistics::max_recorded_drops));
+    else if (record().violations() == 0)
+      record().set_measured("no frame dropped");
   }
 
   CanBusComponent& bus_;
   std::optional<CanId> id_;
-  std::uint64_t seen_total_ = 0, before_ = 0, counted_ = 0;
-  bool started_ = false;
 };
 
 // can-error-state: the nodes' histories, read at the end of the run.
@@ -131,10 +117,9 @@ class ErrorStates final : public SampledCheck {
  public:
   ErrorStates(TimeWindow window, CheckRecord& record, CanBusComponent& bus, std::optional<NodeIndex> node,
               bool allow_passive)
-      : SampledCheck(window, record), bus_(bus), node_(node), allow_passive_(allow_passive) {}
+      : SampledCheck(window, record, false), bus_(bus), node_(node), allow_passive_(allow_passive) {}
 
  private:
-  void step(TimePoint /*t*/) override {}
   void settle(std::optional<TimePoint> /*last*/) override {
     struct Event {
       TimePoint at;
@@ -174,7 +159,9 @@ class ErrorStates final : public SampledCheck {
 class LoadBound final : public FrameCheck {
  public:
   LoadBound(TimeWindow window, CheckRecord& record, CanBusComponent& bus, double max, std::optional<Duration> span)
-      : FrameCheck(window, record, bus), max_(max), span_(span) {}
+      : FrameCheck(window, record, bus), max_(max), span_(span) {
+    if (span_) bucket_end_ = window.from + *span_;
+  }
 
  private:
   // Every frame on the wire during the window, with its part in it (cut at `from` and `until`).
@@ -189,21 +176,21 @@ class LoadBound final : public FrameCheck {
       return;
     }
     while (begin < end) {
-      const std::int64_t k = (begin - window().from) / *span_;
-      close_until(k);
-      const TimePoint bucket_end = window().from + (k + 1) * *span_;
-      const TimePoint part_end = std::min(end, bucket_end);
+      while (begin >= bucket_end_) close_bucket();
+      const TimePoint part_end = std::min(end, bucket_end_);
       busy_ += part_end - begin;
       begin = part_end;
     }
   }
-  // The windows before `k` are complete: judge the current one and move on.
+  // The current window is complete: judge it and move on to the next.
+  void close_bucket() {
+    judge(bucket_end_ - *span_, *span_);
+    busy_ = Duration::zero();
+    ++bucket_;
+    bucket_end_ += *span_;
+  }
   void close_until(std::int64_t k) {
-    while (bucket_ < k) {
-      judge(window().from + bucket_ * *span_, *span_);
-      busy_ = Duration::zero();
-      ++bucket_;
-    }
+    while (bucket_ < k) close_bucket();
   }
   void judge(TimePoint from, Duration span) {
     const double load = to_seconds(busy_) / to_seconds(span);
@@ -241,6 +228,7 @@ class LoadBound final : public FrameCheck {
   std::optional<Duration> span_;
   Duration busy_{0};
   std::int64_t bucket_ = 0;
+  TimePoint bucket_end_{};  // the end of window bucket_
   double worst_ = 0.0;
   TimePoint worst_at_{};
 };

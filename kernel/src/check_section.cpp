@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vecusim/error.hpp"
+#include "vecusim/system.hpp"
 
 namespace vecusim {
 
@@ -16,6 +17,13 @@ std::string_view to_string(Verdict verdict) noexcept {
     case Verdict::error: return "error";
   }
   return "error";
+}
+
+// ---- SampledCheck -----------------------------------------------------------------------
+
+std::optional<TimePoint> SampledCheck::run_end() const {
+  if (system_ == nullptr) return std::nullopt;  // never started
+  return system_->kernel().now();
 }
 
 // ---- CheckRecord ------------------------------------------------------------------------

@@ -82,24 +82,50 @@ std::string problem_text(const mu::Parser::exception_type& e) {
 }  // namespace
 
 struct Expression::Impl {
-  std::string text;
-  mu::Parser parser;
+  // One signal it reads, all that an evaluation touches together: muparser reads `value`.
+  struct Read {
+    std::uint32_t slot;
+    SignalType type;
+    std::uint64_t bits;  // what `value` was made of
+    double value;
+  };
+  std::vector<Read> reads;  // sized once: muparser keeps the values' addresses
   const SignalStore* signals = nullptr;
-  std::vector<SignalId> reads;
-  std::vector<SignalType> types;
-  std::vector<double> slots;                // what muparser reads: one per signal read
-  mutable std::vector<std::uint64_t> last;  // the bits at the last changed()
-  mutable bool seen = false;
+  bool seen = false;        // the values are those of the signals at some time
+  bool one_signal = false;  // the text is one signal's name: no muparser needed
+  mu::Parser parser;
+  std::string text;
+  std::vector<SignalId> ids;  // for reads()
 
-  void refresh() const {
-    auto& s = const_cast<std::vector<double>&>(slots);
-    for (std::size_t i = 0; i < reads.size(); ++i) {
-      const std::uint64_t b = signals->bits(reads[i]);
-      switch (types[i]) {
-        case SignalType::real: s[i] = from_bits<double>(b); break;
-        case SignalType::integer: s[i] = static_cast<double>(from_bits<std::int64_t>(b)); break;
-        case SignalType::boolean: s[i] = b != 0 ? 1.0 : 0.0; break;
+  static double value_of(std::uint64_t b, SignalType type) noexcept {
+    switch (type) {
+      case SignalType::real: return from_bits<double>(b);
+      case SignalType::integer: return static_cast<double>(from_bits<std::int64_t>(b));
+      case SignalType::boolean: return b != 0 ? 1.0 : 0.0;
+    }
+    return 0.0;
+  }
+  // Reads the signals; whether any differs from what the values were made of.
+  bool update() noexcept {
+    bool changed = !seen;
+    seen = true;
+    const auto all = signals->all_bits();
+    for (Read& r : reads) {
+      const std::uint64_t b = all[r.slot];
+      if (b != r.bits) {
+        r.bits = b;
+        r.value = value_of(b, r.type);
+        changed = true;
       }
+    }
+    return changed;
+  }
+  double value() {
+    if (one_signal) return reads[0].value;
+    try {
+      return parser.Eval();
+    } catch (const mu::Parser::exception_type&) {
+      return std::nan("");  // compiled and checked already: muparser has no error left to raise
     }
   }
 };
@@ -144,15 +170,17 @@ Expression::Expression(std::string_view text, const SignalStore& signals) : impl
   set_up(impl_->parser);
   for (const Name& n : names_in(text)) {
     const auto id = signals.find(n.text);
-    if (!id || std::find(impl_->reads.begin(), impl_->reads.end(), *id) != impl_->reads.end()) continue;
-    impl_->reads.push_back(*id);
-    impl_->types.push_back(signals.info(*id).type);
+    if (!id || std::find(impl_->ids.begin(), impl_->ids.end(), *id) != impl_->ids.end()) continue;
+    impl_->ids.push_back(*id);
+    impl_->reads.push_back({id->index, signals.info(*id).type, 0, 0.0});
   }
-  impl_->slots.assign(impl_->reads.size(), 0.0);  // sized once: muparser keeps their addresses
-  impl_->last.assign(impl_->reads.size(), 0);
   for (std::size_t i = 0; i < impl_->reads.size(); ++i)
-    impl_->parser.DefineVar(signals.info(impl_->reads[i]).name, &impl_->slots[i]);
+    impl_->parser.DefineVar(signals.info(impl_->ids[i]).name, &impl_->reads[i].value);
   impl_->parser.SetExpr(with_operators(text));
+  const auto first = text.find_first_not_of(' ');
+  const auto end = text.find_last_not_of(' ');
+  impl_->one_signal = impl_->ids.size() == 1 && first != std::string_view::npos &&
+                      text.substr(first, end - first + 1) == signals.info(impl_->ids[0]).name;
 }
 
 Expression::~Expression() = default;
@@ -160,42 +188,30 @@ Expression::Expression(Expression&&) noexcept = default;
 Expression& Expression::operator=(Expression&&) noexcept = default;
 
 double Expression::evaluate() const {
-  impl_->refresh();
-  try {
-    return impl_->parser.Eval();
-  } catch (const mu::Parser::exception_type&) {
-    return std::nan("");  // compiled and checked already: muparser has no error left to raise
-  }
+  impl_->update();
+  return impl_->value();
 }
 
-std::span<const SignalId> Expression::reads() const noexcept { return impl_->reads; }
-
-bool Expression::changed() const noexcept {
-  bool changed = !impl_->seen;
-  impl_->seen = true;
-  for (std::size_t i = 0; i < impl_->reads.size(); ++i) {
-    const std::uint64_t b = impl_->signals->bits(impl_->reads[i]);
-    if (b != impl_->last[i]) {
-      impl_->last[i] = b;
-      changed = true;
-    }
-  }
-  return changed;
+std::optional<double> Expression::evaluate_if_changed() const {
+  if (!impl_->update()) return std::nullopt;
+  return impl_->value();
 }
+
+std::span<const SignalId> Expression::reads() const noexcept { return impl_->ids; }
 
 const std::string& Expression::text() const noexcept { return impl_->text; }
 
 std::string Expression::values() const {
   std::string out;
-  impl_->refresh();
-  for (std::size_t i = 0; i < impl_->reads.size(); ++i) {
-    const PortInfo& info = impl_->signals->info(impl_->reads[i]);
+  impl_->update();
+  for (const Impl::Read& r : impl_->reads) {
+    const PortInfo& info = impl_->signals->info(SignalId{r.slot});
     if (!out.empty()) out += ", ";
     // Six digits say what a message needs; an integer's exact value is more.
     if (info.type == SignalType::real)
-      out += fmt::format("{} = {:.6g}", info.name, impl_->slots[i]);
+      out += fmt::format("{} = {:.6g}", info.name, r.value);
     else
-      out += fmt::format("{} = {}", info.name, static_cast<std::int64_t>(impl_->slots[i]));
+      out += fmt::format("{} = {}", info.name, static_cast<std::int64_t>(r.value));
     if (!info.unit.empty()) out += fmt::format(" {}", info.unit);
   }
   return out;

@@ -145,12 +145,14 @@ class Response final : public SampledCheck {
  private:
   void step(TimePoint t) override {
     const bool triggered = trigger_.holds();
-    const bool responds = response_.holds();
     if (triggered && !was_triggered_) {
       pending_.push_back({t, trigger_.expression().values()});
       ++triggers_;
     }
     was_triggered_ = triggered;
+    // The response matters only to a trigger waiting for it or to a hold: not looked at else.
+    if (pending_.empty() && !holding_since_) return;
+    const bool responds = response_.holds();
 
     if (holding_since_ && !responds) {
       if (t - *holding_since_ < hold_)

@@ -137,7 +137,8 @@ Observer& System::add_observer(std::unique_ptr<Observer> observer, Duration inte
   if (interval < Duration::zero() || interval % options_.macro_step != Duration::zero())
     throw Error(errc::bad_value, fmt::format("observer interval {} is not a positive multiple of the macro step {}",
                                              format(interval), format(options_.macro_step)));
-  observers_.push_back({std::move(observer), interval});
+  const bool sampled = observer->samples();
+  observers_.push_back({std::move(observer), interval, {}, sampled});
   return *observers_.back().observer;
 }
 
@@ -178,8 +179,13 @@ void System::on_commit() {
   const TimePoint now = kernel_.now();
   signals_.commit();
   kernel_.trace().add_gathered(TraceHash::Tag::samples, now, signals_.all_bits(), sample_order_);
+  // The next sampling time of each observer, not a division per observer and step: commits
+  // come at every multiple of the macro step, and an interval is one of those.
   for (auto& o : observers_)
-    if (now.time_since_epoch() % o.interval == Duration::zero()) o.observer->sample(now, signals_);
+    if (o.sampled && now >= o.next) {
+      o.next = now + o.interval;
+      o.observer->sample(now, signals_);
+    }
   kernel_.schedule_at(now + options_.macro_step, Phase::commit, Callback::member<&System::on_commit>(this));
 }
 

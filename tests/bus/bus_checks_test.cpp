@@ -311,31 +311,27 @@ ideal_ack = true
          checks;
 }
 
-TEST(CanDrops, AFullQueueFailsAtTheStepAfterEachDrop) {
+TEST(CanDrops, AFullQueueFailsAtEachDrop) {
   const Checked run(burst(1, check("any", "can-drops", "bus = \"body\"") +
                                  check("dropped id", "can-drops", "bus = \"body\"\nid = 0x101") +
                                  check("kept id", "can-drops", "bus = \"body\"\nid = 0x100") +
                                  check("later", "can-drops", "bus = \"body\"\nfrom = \"50ms\"") +
                                  check("earlier", "can-drops", "bus = \"body\"\nuntil = \"30ms\"")));
   ASSERT_EQ(run.bus("body").bus().dropped(), 10u);
-  std::vector<TimePoint> steps;
-  for (int k = 0; k < 10; ++k) steps.push_back(at(3ms + k * 10ms));
+  // The second frame of each instant (2.5 ms + k x 10 ms) finds the queue of one full.
+  std::vector<TimePoint> drops;
+  for (int k = 0; k < 10; ++k) drops.push_back(at(2500us + k * 10ms));
   const CheckRecord& any = run.record("any");
   EXPECT_EQ(any.verdict(), Verdict::fail);
-  EXPECT_EQ(times(any), steps);
-  EXPECT_EQ(any.message(),
-            "at 0.003 s: 1 frame dropped by a full transmit queue (10 violations); 10 frames dropped in all");
+  EXPECT_EQ(times(any), drops);
+  EXPECT_EQ(any.message(), "at 0.0025 s: a frame 0x101 was dropped by a full transmit queue (10 violations)");
   const CheckRecord& id = run.record("dropped id");
-  EXPECT_EQ(times(id), steps);
-  EXPECT_EQ(id.message(),
-            "at 0.003 s: 1 frame dropped (0x101) by a full transmit queue (10 violations); 10 frames dropped in all");
+  EXPECT_EQ(times(id), drops);
   EXPECT_EQ(run.record("kept id").verdict(), Verdict::pass);
   // From 50 ms: the drops at 52.5 .. 92.5 ms; the five before the window are not counted.
-  EXPECT_EQ(times(run.record("later")), std::vector<TimePoint>(steps.begin() + 5, steps.end()));
-  EXPECT_EQ(run.record("later").message(),
-            "at 0.053 s: 1 frame dropped by a full transmit queue (5 violations); 5 frames dropped in all");
-  // Until 30 ms: the steps at 3, 13 and 23 ms.
-  EXPECT_EQ(times(run.record("earlier")), std::vector<TimePoint>(steps.begin(), steps.begin() + 3));
+  EXPECT_EQ(times(run.record("later")), std::vector<TimePoint>(drops.begin() + 5, drops.end()));
+  // Until 30 ms: the drops at 2.5, 12.5 and 22.5 ms.
+  EXPECT_EQ(times(run.record("earlier")), std::vector<TimePoint>(drops.begin(), drops.begin() + 3));
 }
 
 TEST(CanDrops, NoDropNoViolation) {

@@ -142,10 +142,9 @@ TEST(VecuOverrunCheck, PassesWithoutOverruns) {
   EXPECT_EQ(run.record("any").message(), "no overrun");
 }
 
-TEST(VecuOverrunCheck, CountsEveryOverrunAndTimesThoseTheOsKeptNoTimeForAtTheStepThatSawThem) {
+TEST(VecuOverrunCheck, CountsEveryOverrunNotOnlyThoseTheOsKeptTimesFor) {
   // x3 from 0 on: overruns at 1, 3, .., 299 ms, 150 in 300 ms; the OS keeps the times of the
-  // first 100 (1 .. 199 ms). An overrun happens at an activation, after the commit of its
-  // time: the 101st (201 ms) is seen at the commit of 202 ms.
+  // first 100 (1 .. 199 ms), the check counts all 150 (and keeps 100 times too).
   const Checked run(counter("300ms", execution_time, stretched("") + check("any", "vecu-overrun", "")));
   ASSERT_EQ(run.task("Task_1ms").overruns, 150u);
   const CheckRecord& any = run.record("any");
@@ -155,16 +154,15 @@ TEST(VecuOverrunCheck, CountsEveryOverrunAndTimesThoseTheOsKeptNoTimeForAtTheSte
   EXPECT_NE(any.message().find("(150 violations)"), std::string::npos) << any.message();
 }
 
-// After the 100th overrun the OS keeps no times: a window there sees its 25 overruns (251,
-// 253, .., 299 ms), each at the commit after it.
+// After the 100th overrun the OS keeps no times, but the check sees every overrun as it
+// happens: a window there has its 25 overruns (251, 253, .., 299 ms).
 TEST(VecuOverrunCheck, FailsForOverrunsInItsWindowAfterTheOsStoppedKeepingTimes) {
   const Checked run(
       counter("300ms", execution_time, stretched("") + check("late", "vecu-overrun", "from = \"250ms\"")));
   const CheckRecord& late = run.record("late");
   EXPECT_EQ(late.verdict(), Verdict::fail);
   EXPECT_EQ(late.violations(), 25u);
-  EXPECT_EQ(late.first_violation(), at(252ms));
-  EXPECT_NE(late.message().find("(seen at this step; the OS kept no time)"), std::string::npos) << late.message();
+  EXPECT_EQ(late.first_violation(), at(251ms));
 }
 
 // ---- vecu-executions ------------------------------------------------------------------------

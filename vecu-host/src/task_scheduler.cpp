@@ -219,6 +219,7 @@ void TaskScheduler::overrun(std::uint32_t task, TimePoint t) {
   TaskStats& s = stats_[task];
   ++s.overruns;
   if (s.overrun_times.size() < max_recorded_overruns) s.overrun_times.push_back(t);
+  for (const OverrunObserver& observer : overrun_observers_) observer(task, t);
   if (ctx_ != nullptr)
     ctx_->trace(fmt::format("task '{}' overrun: activated at {} while its activation of {} has not ended",
                             tasks_[task].name, format(t), format(state_[task].activated)));

@@ -12,40 +12,26 @@
 namespace vecusim::vecu {
 namespace {
 
-// vecu-overrun: the overruns the OS counts, looked at every macro step. Their times are
-// those the OS recorded (the first max_recorded_overruns of a task); after those, the time of
-// the step that saw them.
+// vecu-overrun: every overrun, as the OS counts it (TaskScheduler::add_overrun_observer).
 class NoOverrun final : public SampledCheck {
  public:
-  NoOverrun(TimeWindow window, CheckRecord& record, const VecuComponent& vecu, std::optional<std::uint32_t> task)
-      : SampledCheck(window, record), vecu_(vecu), task_(task) {}
+  NoOverrun(TimeWindow window, CheckRecord& record, VecuComponent& vecu, std::optional<std::uint32_t> task)
+      : SampledCheck(window, record, false), vecu_(vecu), task_(task) {
+    vecu.scheduler().add_overrun_observer([this](std::uint32_t k, TimePoint t) { overrun(k, t); });
+  }
 
  private:
-  void step(TimePoint t) override {
-    const auto& stats = vecu_.scheduler().stats();
-    if (seen_.empty()) {  // the window's first step: what came before is not this check's
-      for (const auto& s : stats) seen_.push_back(s.overruns);
-      return;
-    }
-    for (std::uint32_t k = 0; k < stats.size(); ++k) {
-      if (task_ && *task_ != k) continue;
-      for (; seen_[k] < stats[k].overruns; ++seen_[k]) {
-        const bool kept = seen_[k] < stats[k].overrun_times.size();
-        record().violated(kept ? stats[k].overrun_times[seen_[k]] : t,
-                          fmt::format("task '{}' of vECU '{}' was activated before its last activation ended{}",
-                                      vecu_.scheduler().tasks()[k].name, vecu_.name(),
-                                      kept ? "" : " (seen at this step; the OS kept no time)"));
-      }
-    }
+  void overrun(std::uint32_t k, TimePoint t) {
+    if ((task_ && *task_ != k) || !window().contains(t)) return;
+    record().violated(t, fmt::format("task '{}' of vECU '{}' was activated before its last activation ended",
+                                     vecu_.scheduler().tasks()[k].name, vecu_.name()));
   }
-  void settle(std::optional<TimePoint> last) override {
-    if (last && window().contains(*last)) step(*last);  // what the last tasks did after the last commit
+  void settle(std::optional<TimePoint> /*last*/) override {
     if (record().violations() == 0) record().set_measured("no overrun");
   }
 
-  const VecuComponent& vecu_;
+  VecuComponent& vecu_;
   std::optional<std::uint32_t> task_;
-  std::vector<std::uint64_t> seen_;  // per task: the overruns counted so far
 };
 
 // vecu-executions: completions of a task between the first step at or after `from` and the
@@ -102,7 +88,7 @@ class Executions final : public SampledCheck {
 void register_vecu_check_kinds(CheckSection& section) {
   section.add_kind(
       "vecu-overrun", "no task (or `task`) of `vecu` overruns", [](const CheckEntry& e, BuildContext& ctx) {
-        const VecuComponent* vecu = detail::find_vecu(e.table, ctx);
+        VecuComponent* vecu = detail::find_vecu(e.table, ctx);
         const bool has_task = e.table.has("task");
         if (has_task) (void)e.table.get<std::string>("task");
         if (vecu == nullptr) return;

@@ -94,23 +94,32 @@ class CheckRecord {
 /// after the run ended and before the report.
 class SampledCheck : public Observer {
  public:
-  SampledCheck(TimeWindow window, CheckRecord& record) : window_(window), record_(record) {}
+  /// `each_step` false: a check that sees what it needs otherwise (frames as they end) and
+  /// only settles; it costs nothing at the macro steps, and settle() gets the run's end.
+  SampledCheck(TimeWindow window, CheckRecord& record, bool each_step = true)
+      : window_(window), record_(record), each_step_(each_step) {}
 
+  bool samples() const final { return each_step_; }
+  void start(const System& system) final { system_ = &system; }
   void sample(TimePoint t, const SignalStore& /*signals*/) final {
     last_ = t;
     if (window_.contains(t)) step(t);
   }
-  void finish() final { settle(last_); }
+  void finish() final { settle(each_step_ ? last_ : run_end()); }
 
  protected:
-  virtual void step(TimePoint t) = 0;
+  virtual void step(TimePoint /*t*/) {}
   virtual void settle(std::optional<TimePoint> /*last*/) {}
   const TimeWindow& window() const noexcept { return window_; }
   CheckRecord& record() noexcept { return record_; }
 
  private:
+  std::optional<TimePoint> run_end() const;
+
   TimeWindow window_;
   CheckRecord& record_;
+  bool each_step_;
+  const System* system_ = nullptr;
   std::optional<TimePoint> last_;
 };
 

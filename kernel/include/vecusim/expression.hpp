@@ -57,11 +57,12 @@ class Expression {
   double evaluate() const;
   bool holds() const { return evaluate() != 0.0; }
 
+  /// The value, when a signal it reads holds other bits than at the last evaluation (and
+  /// at the first); nullopt otherwise. For a check that evaluates only when its inputs change.
+  std::optional<double> evaluate_if_changed() const;
+
   /// The signals it reads, each once, in the order they first appear.
   std::span<const SignalId> reads() const noexcept;
-  /// Whether a signal it reads holds other bits than at the last call of changed() (true
-  /// at the first call). For a check that evaluates only when its inputs change.
-  bool changed() const noexcept;
 
   const std::string& text() const noexcept;
   /// The values it reads now, for a message: "brakes.x = 12.5 Nm, ego.v = 3".

@@ -38,6 +38,9 @@ class Observer {
   Observer(const Observer&) = delete;
   Observer& operator=(const Observer&) = delete;
 
+  /// False for an observer that needs no samples (it watches frames, or only the end of the
+  /// run): the system then makes no call at each macro step.
+  virtual bool samples() const { return true; }
   virtual void start(const System& /*system*/) {}
   virtual void sample(TimePoint /*t*/, const SignalStore& /*signals*/) {}
   virtual void event(TimePoint /*t*/, std::string_view /*component*/, std::string_view /*what*/) {}

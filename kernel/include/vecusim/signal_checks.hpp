@@ -32,7 +32,7 @@ class CachedCondition {
  public:
   explicit CachedCondition(Expression expression) : expression_(std::move(expression)) {}
   bool holds() {
-    if (expression_.changed()) holds_ = expression_.holds();
+    if (const auto v = expression_.evaluate_if_changed()) holds_ = *v != 0.0;
     return holds_;
   }
   const Expression& expression() const noexcept { return expression_; }

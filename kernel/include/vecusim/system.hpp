@@ -97,6 +97,7 @@ class System {
   std::string summary_text() const;
 
   Kernel& kernel() noexcept { return kernel_; }
+  const Kernel& kernel() const noexcept { return kernel_; }
   SignalStore& signals() noexcept { return signals_; }
   const SignalStore& signals() const noexcept { return signals_; }
   const SystemOptions& options() const noexcept { return options_; }
@@ -110,6 +111,8 @@ class System {
   struct Observed {
     std::unique_ptr<Observer> observer;
     Duration interval;
+    TimePoint next{};  // its next sampling time: time zero, then every interval
+    bool sampled = true;
   };
   void on_commit();
   void on_step();

@@ -32,6 +32,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -118,6 +119,11 @@ class TaskScheduler {
   const std::vector<Task>& tasks() const noexcept { return tasks_; }
   const std::vector<TaskStats>& stats() const noexcept { return stats_; }
   std::uint64_t overruns() const noexcept;
+  /// Called at every overrun with the task and the time (the activation that found the
+  /// last one running), after it is counted: for a check that needs every one, not only the
+  /// first max_recorded_overruns.
+  using OverrunObserver = std::function<void(std::uint32_t task, TimePoint t)>;
+  void add_overrun_observer(OverrunObserver observer) { overrun_observers_.push_back(std::move(observer)); }
 
  private:
   static constexpr std::uint32_t no_task = UINT32_MAX;
@@ -163,6 +169,7 @@ class TaskScheduler {
   std::vector<Task> tasks_;
   std::vector<TaskState> state_;
   std::vector<TaskStats> stats_;
+  std::vector<OverrunObserver> overrun_observers_;
   // The plug-in's alarms, then one per periodic task, then with faults one for their changes.
   std::vector<AlarmState> alarms_;
   std::size_t plugin_alarms_ = 0;

@@ -79,6 +79,7 @@ class VecuComponent final : public Component {
 
   /// The OS, for results and tests (after set_config).
   const TaskScheduler& scheduler() const noexcept { return *scheduler_; }
+  TaskScheduler& scheduler() noexcept { return *scheduler_; }
   const std::vector<LogLine>& log() const noexcept;
   std::uint64_t log_count() const noexcept;
 
