@@ -11,6 +11,7 @@ add_library(vecusim_kernel
   src/fault_section.cpp
   src/kernel.cpp
   src/kind_section.cpp
+  src/plain_condition.cpp
   src/random.cpp
   src/results.cpp
   src/scenario.cpp

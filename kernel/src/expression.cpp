@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <muParser.h>
 
+#include "plain_condition.hpp"
+
 #include "vecusim/error.hpp"
 
 namespace vecusim {
@@ -82,53 +84,22 @@ std::string problem_text(const mu::Parser::exception_type& e) {
 }  // namespace
 
 struct Expression::Impl {
-  // One signal it reads, all that an evaluation touches together: muparser reads `value`.
-  struct Read {
-    std::uint32_t slot;
-    SignalType type;
-    std::uint64_t bits;  // what `value` was made of
-    double value;
-  };
-  std::vector<Read> reads;  // sized once: muparser keeps the values' addresses
-  const SignalStore* signals = nullptr;
-  bool seen = false;        // the values are those of the signals at some time
-  bool one_signal = false;  // the text is one signal's name: no muparser needed
+  bool one_signal = false;                      // the text is one signal's name: no muparser needed
+  std::optional<detail::PlainCondition> plain;  // the text has the plain shape: no muparser needed
   mu::Parser parser;
   std::string text;
   std::vector<SignalId> ids;  // for reads()
-
-  static double value_of(std::uint64_t b, SignalType type) noexcept {
-    switch (type) {
-      case SignalType::real: return from_bits<double>(b);
-      case SignalType::integer: return static_cast<double>(from_bits<std::int64_t>(b));
-      case SignalType::boolean: return b != 0 ? 1.0 : 0.0;
-    }
-    return 0.0;
-  }
-  // Reads the signals; whether any differs from what the values were made of.
-  bool update() noexcept {
-    bool changed = !seen;
-    seen = true;
-    const auto all = signals->all_bits();
-    for (Read& r : reads) {
-      const std::uint64_t b = all[r.slot];
-      if (b != r.bits) {
-        r.bits = b;
-        r.value = value_of(b, r.type);
-        changed = true;
-      }
-    }
-    return changed;
-  }
-  double value() {
-    if (one_signal) return reads[0].value;
-    try {
-      return parser.Eval();
-    } catch (const mu::Parser::exception_type&) {
-      return std::nan("");  // compiled and checked already: muparser has no error left to raise
-    }
-  }
 };
+
+double Expression::value() const {
+  if (impl_->one_signal) return reads_[0].value;
+  if (impl_->plain) return impl_->plain->evaluate(reads_);
+  try {
+    return impl_->parser.Eval();
+  } catch (const mu::Parser::exception_type&) {
+    return std::nan("");  // compiled and checked already: muparser has no error left to raise
+  }
+}
 
 std::optional<Expression::Problem> Expression::problem(std::string_view text, const SignalStore& signals,
                                                        const NameFilter& stands_for_signal) {
@@ -166,36 +137,32 @@ Expression::Expression(std::string_view text, const SignalStore& signals) : impl
   if (const auto p = problem(text, signals))
     throw Error(errc::bad_value, fmt::format("expression '{}': {}", text, p->message));
   impl_->text = std::string(text);
-  impl_->signals = &signals;
+  signals_ = &signals;
   set_up(impl_->parser);
   for (const Name& n : names_in(text)) {
     const auto id = signals.find(n.text);
     if (!id || std::find(impl_->ids.begin(), impl_->ids.end(), *id) != impl_->ids.end()) continue;
     impl_->ids.push_back(*id);
-    impl_->reads.push_back({id->index, signals.info(*id).type, 0, 0.0});
+    reads_.push_back({id->index, signals.info(*id).type, 0, 0.0});
   }
-  for (std::size_t i = 0; i < impl_->reads.size(); ++i)
-    impl_->parser.DefineVar(signals.info(impl_->ids[i]).name, &impl_->reads[i].value);
+  for (std::size_t i = 0; i < reads_.size(); ++i)
+    impl_->parser.DefineVar(signals.info(impl_->ids[i]).name, &reads_[i].value);
   impl_->parser.SetExpr(with_operators(text));
   const auto first = text.find_first_not_of(' ');
   const auto end = text.find_last_not_of(' ');
   impl_->one_signal = impl_->ids.size() == 1 && first != std::string_view::npos &&
                       text.substr(first, end - first + 1) == signals.info(impl_->ids[0]).name;
+  if (!impl_->one_signal)
+    impl_->plain = detail::PlainCondition::parse(text, [&](std::string_view name) -> std::optional<int> {
+      for (std::size_t i = 0; i < impl_->ids.size(); ++i)
+        if (signals.info(impl_->ids[i]).name == name) return static_cast<int>(i);
+      return std::nullopt;
+    });
 }
 
 Expression::~Expression() = default;
 Expression::Expression(Expression&&) noexcept = default;
 Expression& Expression::operator=(Expression&&) noexcept = default;
-
-double Expression::evaluate() const {
-  impl_->update();
-  return impl_->value();
-}
-
-std::optional<double> Expression::evaluate_if_changed() const {
-  if (!impl_->update()) return std::nullopt;
-  return impl_->value();
-}
 
 std::span<const SignalId> Expression::reads() const noexcept { return impl_->ids; }
 
@@ -203,9 +170,9 @@ const std::string& Expression::text() const noexcept { return impl_->text; }
 
 std::string Expression::values() const {
   std::string out;
-  impl_->update();
-  for (const Impl::Read& r : impl_->reads) {
-    const PortInfo& info = impl_->signals->info(SignalId{r.slot});
+  update();
+  for (const Read& r : reads_) {
+    const PortInfo& info = signals_->info(SignalId{r.slot});
     if (!out.empty()) out += ", ";
     // Six digits say what a message needs; an integer's exact value is more.
     if (info.type == SignalType::real)

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -54,12 +55,19 @@ class Expression {
                                         const NameFilter& stands_for_signal = {});
 
   /// The value with the signals' values now.
-  double evaluate() const;
+  double evaluate() const {
+    update();
+    return value();
+  }
   bool holds() const { return evaluate() != 0.0; }
 
   /// The value, when a signal it reads holds other bits than at the last evaluation (and
-  /// at the first); nullopt otherwise. For a check that evaluates only when its inputs change.
-  std::optional<double> evaluate_if_changed() const;
+  /// at the first); nullopt otherwise. For a check that evaluates only when its inputs change:
+  /// inline, so that a step where nothing changed costs a comparison per signal read.
+  std::optional<double> evaluate_if_changed() const {
+    if (!update()) return std::nullopt;
+    return value();
+  }
 
   /// The signals it reads, each once, in the order they first appear.
   std::span<const SignalId> reads() const noexcept;
@@ -69,7 +77,37 @@ class Expression {
   std::string values() const;
 
  private:
+  // One signal it reads, all that an evaluation touches together: muparser reads `value`.
+  struct Read {
+    std::uint32_t slot;
+    SignalType type;
+    std::uint64_t bits;  // what `value` was made of
+    double value;
+  };
   struct Impl;
+
+  // Reads the signals; whether any differs from what the values were made of.
+  bool update() const noexcept {
+    bool changed = !seen_;
+    seen_ = true;
+    const auto all = signals_->all_bits();
+    for (Read& r : reads_) {
+      const std::uint64_t b = all[r.slot];
+      if (b != r.bits) [[unlikely]] {
+        r.bits = b;
+        r.value = r.type == SignalType::real      ? from_bits<double>(b)
+                  : r.type == SignalType::integer ? static_cast<double>(from_bits<std::int64_t>(b))
+                                                  : (b != 0 ? 1.0 : 0.0);
+        changed = true;
+      }
+    }
+    return changed;
+  }
+  double value() const;
+
+  mutable std::vector<Read> reads_;  // sized once: muparser keeps the values' addresses
+  const SignalStore* signals_ = nullptr;
+  mutable bool seen_ = false;  // the values are those of the signals at some time
   std::unique_ptr<Impl> impl_;
 };
 
