@@ -182,13 +182,17 @@ TEST(VecuExecutions, CountsTheActivationsThatEndedInTheWindow) {
                   check("window too many", "vecu-executions",
                         "task = \"Task_1ms\"\nmax = 9\nfrom = \"5ms\"\nuntil = \"15ms\"") +
                   check("runnable", "vecu-executions", "runnable = \"add\"\nmin = 21\nmax = 21") +
-                  check("after the run", "vecu-executions", "task = \"Task_1ms\"\nmin = 1\nfrom = \"30ms\"")));
+                  check("after the run", "vecu-executions", "task = \"Task_1ms\"\nmin = 1\nfrom = \"30ms\"") +
+                  // No commit at 10.5 ms: the count stops at the commit of 10 ms (jobs of 0 .. 9 ms).
+                  check("between steps", "vecu-executions",
+                        "task = \"Task_1ms\"\nmin = 10\nmax = 10\nuntil = \"10.5ms\"")));
   ASSERT_EQ(run.task("Task_1ms").completions, 21u);
   EXPECT_EQ(run.record("run").verdict(), Verdict::pass);
   EXPECT_EQ(run.record("run").message(), "task 'Task_1ms' ran 21 times");
   EXPECT_EQ(run.record("run").reads(), std::vector<std::string>{"c.Task_1ms"});
   EXPECT_EQ(run.record("until").message(), "task 'Task_1ms' ran 20 times");
   EXPECT_EQ(run.record("middle").message(), "task 'Task_1ms' ran 10 times");
+  EXPECT_EQ(run.record("between steps").message(), "task 'Task_1ms' ran 10 times");
   // A count out of range is one violation, when the window ends: the run's end, or `until`.
   const CheckRecord& many = run.record("too many");
   EXPECT_EQ(many.violation_times(), std::vector<TimePoint>{at(20ms)});

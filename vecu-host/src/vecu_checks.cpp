@@ -52,10 +52,11 @@ class Executions final : public SampledCheck {
   std::uint64_t completions() const { return vecu_.scheduler().stats()[task_].completions; }
   void step(TimePoint t) override {
     if (!start_) start_ = completions();
-    if (t <= until_ && !ended_) {
-      count_ = completions() - *start_;
-      ended_ = t == until_;
-    }
+    if (ended_) return;
+    // The count stops at the commit at `until`, or at the last one before it when no
+    // commit falls on it: what ran after that is outside the window.
+    if (t < until_ || t == until_) count_ = completions() - *start_;
+    ended_ = t >= until_;
   }
   void settle(std::optional<TimePoint> last) override {
     if (!start_) {

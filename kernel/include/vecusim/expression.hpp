@@ -10,9 +10,9 @@
 // reads 1 or 0, an integer one its value as a double; a condition holds when its value is
 // not 0.
 //
-// Compiled once, when the scenario is built; evaluating it costs a few nanoseconds for a
-// comparison (bench/kernel). It reads the signals' values from the store when asked, so
-// an expression is bound to the store it was compiled against.
+// Compiled once, when the scenario is built. Comparisons of signals and numbers joined by
+// and / or are evaluated directly, any other expression by muparser's bytecode. It reads the signals' values from the
+// store when asked, so an expression is bound to the store it was compiled against.
 #pragma once
 
 #include <cstddef>
