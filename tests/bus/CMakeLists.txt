@@ -10,3 +10,4 @@ vecusim_add_test(bus_scenario_tests SOURCES scenario_test.cpp LIBS vecusim::bus 
 target_include_directories(bus_scenario_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../bus/src)
 vecusim_add_test(bus_stimuli_tests SOURCES bus_stimuli_test.cpp LIBS vecusim::bus nlohmann_json::nlohmann_json)
 vecusim_add_test(bus_check_tests SOURCES bus_checks_test.cpp LIBS vecusim::bus nlohmann_json::nlohmann_json)
+target_include_directories(bus_check_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/kernel)  # check_run.hpp

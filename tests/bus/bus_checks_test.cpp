@@ -29,6 +29,7 @@
 #include "vecusim/bus/bus_faults.hpp"
 #include "vecusim/bus/can_bus_component.hpp"
 #include "vecusim/bus/scenario_section.hpp"
+#include "check_run.hpp"
 #include "vecusim/check_section.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/fault_section.hpp"
@@ -65,43 +66,20 @@ std::unique_ptr<System> build(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    build(text);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), errc::bad_scenario) << e.what();
-    return e.what();
-  }
-  return "no error";
+  return check_test::error_of([&] { build(text); });
 }
 
 // A scenario run to its stop time, with its check records and summary.
-class Checked {
+class Checked : public check_test::CheckedRun {
  public:
   /// `before` sees the system before it initializes (to add an observer).
-  explicit Checked(const std::string& text, const std::function<void(System&)>& before = {}) : system_(build(text)) {
-    if (before) before(*system_);
-    system_->initialize();
-    system_->run_until(ScenarioBuilder::read_simulation(Scenario::parse(text, "test.toml")).stop_time);
-    system_->finish();
-    system_->report(summary_);
-  }
-  const CheckRecord& record(const std::string& name) const {
-    for (const CheckRecord& r : report().records())
-      if (r.name() == name) return r;
-    throw std::runtime_error("no check " + name);
-  }
-  const CheckReport& report() const { return dynamic_cast<const CheckReport&>(*system_->find("checks")); }
-  const nlohmann::json& summary() const { return summary_; }
-  CanBusComponent& bus(const std::string& name) const { return dynamic_cast<CanBusComponent&>(*system_->find(name)); }
-
- private:
-  std::unique_ptr<System> system_;
-  nlohmann::json summary_;
+  explicit Checked(const std::string& text, const std::function<void(System&)>& before = {})
+      : CheckedRun(build(text), ScenarioBuilder::read_simulation(Scenario::parse(text, "test.toml")).stop_time,
+                   before) {}
+  CanBusComponent& bus(const std::string& name) const { return dynamic_cast<CanBusComponent&>(*system().find(name)); }
 };
 
-std::string check(const std::string& name, const std::string& kind, const std::string& keys) {
-  return fmt::format("[[check]]\nname = \"{}\"\nkind = \"{}\"\n{}\n", name, kind, keys);
-}
+using check_test::check;
 
 // The 1-based line of the first line of `text` that starts with `line`.
 int line_of(const std::string& text, const std::string& line) {

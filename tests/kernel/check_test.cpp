@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "check_run.hpp"
 #include "vecusim/check_section.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/plants/basic_models.hpp"
@@ -30,45 +31,24 @@ params = { shape = "step", initial = 0.0, final = 1.0, at = "5ms" }
 )" + checks;
 }
 
-std::string check(const std::string& name, const std::string& kind, const std::string& keys) {
-  return fmt::format("[[check]]\nname = \"{}\"\nkind = \"{}\"\n{}\n", name, kind, keys);
+using check_test::check;
+
+std::unique_ptr<System> build(const std::string& checks) {
+  ScenarioBuilder builder;
+  plants::register_basic_models(builder.models());
+  auto section = std::make_unique<CheckSection>();
+  register_signal_check_kinds(*section);
+  builder.add_section(std::move(section));
+  return builder.build(Scenario::parse(scenario(checks), "checks.toml"));
 }
 
-class Checks {
+class Checks : public check_test::CheckedRun {
  public:
-  explicit Checks(const std::string& checks) {
-    ScenarioBuilder builder;
-    plants::register_basic_models(builder.models());
-    auto section = std::make_unique<CheckSection>();
-    register_signal_check_kinds(*section);
-    builder.add_section(std::move(section));
-    system_ = builder.build(Scenario::parse(scenario(checks), "checks.toml"));
-    system_->initialize();
-    system_->run_until(time_zero + std::chrono::milliseconds(20));
-    system_->finish();
-    system_->report(summary_);
-  }
-  const CheckRecord& record(const std::string& name) const {
-    for (const CheckRecord& r : report().records())
-      if (r.name() == name) return r;
-    throw std::runtime_error("no check " + name);
-  }
-  const CheckReport& report() const { return dynamic_cast<const CheckReport&>(*system_->find("checks")); }
-  const nlohmann::json& summary() const { return summary_; }
-
- private:
-  std::unique_ptr<System> system_;
-  nlohmann::json summary_;
+  explicit Checks(const std::string& checks) : CheckedRun(build(checks), time_zero + std::chrono::milliseconds(20)) {}
 };
 
 std::string error_of(const std::string& checks) {
-  try {
-    Checks run(checks);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), errc::bad_scenario) << e.what();
-    return e.what();
-  }
-  return "no error";
+  return check_test::error_of([&] { build(checks); });
 }
 
 std::vector<double> times_ms(const CheckRecord& r) {

@@ -21,6 +21,7 @@
 
 #include "test_dirs.hpp"
 #include "vecusim/app/modules.hpp"
+#include "check_run.hpp"
 #include "vecusim/check_section.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/scenario.hpp"
@@ -103,34 +104,13 @@ std::unique_ptr<System> build(const std::filesystem::path& file) {
 }
 
 std::string error_of(const std::filesystem::path& file) {
-  try {
-    build(file);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), errc::bad_scenario) << e.what();
-    return e.what();
-  }
-  return "no error";
+  return check_test::error_of([&] { build(file); });
 }
 
-class Checked {
+class Checked : public check_test::CheckedRun {
  public:
-  explicit Checked(const std::filesystem::path& file) : system_(build(file)) {
-    system_->initialize();
-    system_->run_until(ScenarioBuilder::read_simulation(Scenario::load(file)).stop_time);
-    system_->finish();
-    system_->report(summary_);
-  }
-  const CheckRecord& record(const std::string& name) const {
-    for (const CheckRecord& r : report().records())
-      if (r.name() == name) return r;
-    throw std::runtime_error("no check " + name);
-  }
-  const CheckReport& report() const { return dynamic_cast<const CheckReport&>(*system_->find("checks")); }
-  const nlohmann::json& summary() const { return summary_; }
-
- private:
-  std::unique_ptr<System> system_;
-  nlohmann::json summary_;
+  explicit Checked(const std::filesystem::path& file)
+      : CheckedRun(build(file), ScenarioBuilder::read_simulation(Scenario::load(file)).stop_time) {}
 };
 
 // The 1-based line of the first line of `text` that starts with `line`.

@@ -31,6 +31,7 @@ vecusim_add_test(vecu_fault_tests SOURCES vecu_faults_test.cpp LIBS vecusim::vec
 target_compile_definitions(vecu_fault_tests PRIVATE ${vecu_test_definitions})
 add_dependencies(vecu_fault_tests vecu_test_plugins)
 target_sources(vecu_fault_tests PRIVATE vecu_checks_test.cpp)
+target_include_directories(vecu_fault_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/kernel)  # check_run.hpp
 
 # A category-2 vECU's Com configuration from the bus's DBC; the run uses the example plug-in
 # brake_actuation from the build's lib folder.

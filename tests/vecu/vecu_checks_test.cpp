@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "check_run.hpp"
 #include "vecu_test_support.hpp"
 #include "vecusim/check_section.hpp"
 #include "vecusim/fault_section.hpp"
@@ -49,40 +50,19 @@ std::unique_ptr<System> build(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    build(text);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), errc::bad_scenario) << e.what();
-    return e.what();
-  }
-  return "no error";
+  return check_test::error_of([&] { build(text); });
 }
 
-class Checked {
+class Checked : public check_test::CheckedRun {
  public:
-  explicit Checked(const std::string& text) : system_(build(text)) {
-    system_->initialize();
-    system_->run_until(ScenarioBuilder::read_simulation(Scenario::parse(text, "test.toml")).stop_time);
-    system_->finish();
-    system_->report(summary_);
-  }
-  const CheckRecord& record(const std::string& name) const {
-    for (const CheckRecord& r : report().records())
-      if (r.name() == name) return r;
-    throw std::runtime_error("no check " + name);
-  }
-  const CheckReport& report() const { return dynamic_cast<const CheckReport&>(*system_->find("checks")); }
-  const nlohmann::json& summary() const { return summary_; }
+  explicit Checked(const std::string& text)
+      : CheckedRun(build(text), ScenarioBuilder::read_simulation(Scenario::parse(text, "test.toml")).stop_time) {}
   const TaskScheduler::TaskStats& task(const std::string& name) const {
-    const auto& s = testing::vecu(*system_, "c").scheduler();
+    const auto& s = testing::vecu(system(), "c").scheduler();
     for (std::size_t i = 0; i < s.tasks().size(); ++i)
       if (s.tasks()[i].name == name) return s.stats()[i];
     throw std::logic_error("no task " + name);
   }
-
- private:
-  std::unique_ptr<System> system_;
-  nlohmann::json summary_;
 };
 
 // counter_vecu as "c" (Task_1ms every 1 ms from 0, its runnable "add"), run for `stop`;
@@ -171,21 +151,20 @@ TEST(VecuExecutions, CountsTheActivationsThatEndedInTheWindow) {
   // Without execution times a job ends at its activation. 20 ms: activations at 0, 1, .., 20
   // ms. The whole run (the run does the tasks at 20 ms too): 21. Until 20 ms: the commit at
   // 20 ms comes before the task of 20 ms, 0 .. 19 ms: 20. [5 ms, 15 ms): 5 .. 14 ms, 10.
-  const Checked run(
-      counter("20ms", "",
-              check("run", "vecu-executions", "task = \"Task_1ms\"\nmin = 21\nmax = 21") +
-                  check("until", "vecu-executions", "task = \"Task_1ms\"\nmin = 20\nmax = 20\nuntil = \"20ms\"") +
-                  check("middle", "vecu-executions",
-                        "task = \"Task_1ms\"\nmin = 10\nmax = 10\nfrom = \"5ms\"\nuntil = \"15ms\"") +
-                  check("too many", "vecu-executions", "task = \"Task_1ms\"\nmax = 20") +
-                  check("too few", "vecu-executions", "task = \"Task_1ms\"\nmin = 22") +
-                  check("window too many", "vecu-executions",
-                        "task = \"Task_1ms\"\nmax = 9\nfrom = \"5ms\"\nuntil = \"15ms\"") +
-                  check("runnable", "vecu-executions", "runnable = \"add\"\nmin = 21\nmax = 21") +
-                  check("after the run", "vecu-executions", "task = \"Task_1ms\"\nmin = 1\nfrom = \"30ms\"") +
-                  // No commit at 10.5 ms: the count stops at the commit of 10 ms (jobs of 0 .. 9 ms).
-                  check("between steps", "vecu-executions",
-                        "task = \"Task_1ms\"\nmin = 10\nmax = 10\nuntil = \"10.5ms\"")));
+  const Checked run(counter(
+      "20ms", "",
+      check("run", "vecu-executions", "task = \"Task_1ms\"\nmin = 21\nmax = 21") +
+          check("until", "vecu-executions", "task = \"Task_1ms\"\nmin = 20\nmax = 20\nuntil = \"20ms\"") +
+          check("middle", "vecu-executions",
+                "task = \"Task_1ms\"\nmin = 10\nmax = 10\nfrom = \"5ms\"\nuntil = \"15ms\"") +
+          check("too many", "vecu-executions", "task = \"Task_1ms\"\nmax = 20") +
+          check("too few", "vecu-executions", "task = \"Task_1ms\"\nmin = 22") +
+          check("window too many", "vecu-executions",
+                "task = \"Task_1ms\"\nmax = 9\nfrom = \"5ms\"\nuntil = \"15ms\"") +
+          check("runnable", "vecu-executions", "runnable = \"add\"\nmin = 21\nmax = 21") +
+          check("after the run", "vecu-executions", "task = \"Task_1ms\"\nmin = 1\nfrom = \"30ms\"") +
+          // No commit at 10.5 ms: the count stops at the commit of 10 ms (jobs of 0 .. 9 ms).
+          check("between steps", "vecu-executions", "task = \"Task_1ms\"\nmin = 10\nmax = 10\nuntil = \"10.5ms\"")));
   ASSERT_EQ(run.task("Task_1ms").completions, 21u);
   EXPECT_EQ(run.record("run").verdict(), Verdict::pass);
   EXPECT_EQ(run.record("run").message(), "task 'Task_1ms' ran 21 times");
