@@ -75,8 +75,8 @@ class BusStatistics {
   std::vector<IdStatistics> ids_;  // by slot
   std::uint64_t frames_ = 0;
   std::uint64_t dropped_ = 0;
-  std::vector<Drop> drops_;
   Duration busy_time_{0};
+  std::vector<Drop> drops_;  // last: a frame's count touches the members above
 };
 
 }  // namespace vecusim::bus

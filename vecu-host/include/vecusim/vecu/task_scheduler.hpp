@@ -169,7 +169,6 @@ class TaskScheduler {
   std::vector<Task> tasks_;
   std::vector<TaskState> state_;
   std::vector<TaskStats> stats_;
-  std::vector<OverrunObserver> overrun_observers_;
   // The plug-in's alarms, then one per periodic task, then with faults one for their changes.
   std::vector<AlarmState> alarms_;
   std::size_t plugin_alarms_ = 0;
@@ -197,6 +196,7 @@ class TaskScheduler {
   TimePoint timer_time_{};
   bool timer_pending_ = false;
   bool in_timer_ = false;
+  std::vector<OverrunObserver> overrun_observers_;  // last: rare, out of the way of the dispatch's members
 };
 
 }  // namespace vecusim::vecu
