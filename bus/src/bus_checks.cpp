@@ -89,7 +89,7 @@ class ResponseBound final : public FrameCheck {
   CanId worst_id_{};
 };
 
-// can-drops: the drops the bus's statistics keep with their times, read at the end of the run.
+// can-drops: the drops the medium keeps with their times, read at the end of the run.
 class NoDrops final : public SampledCheck {
  public:
   NoDrops(TimeWindow window, CheckRecord& record, CanBusComponent& bus, std::optional<CanId> id)
@@ -97,13 +97,13 @@ class NoDrops final : public SampledCheck {
 
  private:
   void settle(std::optional<TimePoint> /*last*/) override {
-    const BusStatistics& statistics = bus_.bus().statistics();
-    for (const BusStatistics::Drop& d : statistics.drops())
+    const Medium& medium = bus_.bus().medium();
+    for (const Medium::Drop& d : medium.drops())
       if (window().contains(d.at) && (!id_ || d.id == *id_))
         record().violated(d.at, fmt::format("a frame {} was dropped by a full transmit queue", id_text(d.id)));
-    if (statistics.drops().size() == BusStatistics::max_recorded_drops)
+    if (medium.drops().size() == Medium::max_recorded_drops)
       record().set_measured(fmt::format("{} frames dropped on the bus in all; the times of the first {} are kept",
-                                        statistics.dropped(), BusStatistics::max_recorded_drops));
+                                        bus_.bus().dropped(), Medium::max_recorded_drops));
     else if (record().violations() == 0)
       record().set_measured("no frame dropped");
   }

@@ -92,8 +92,9 @@ bool NetworkInterface::accepts(CanId id) const noexcept {
 
 // A drop is observable: it goes into the trace hash as well as into the statistics.
 void NetworkInterface::count_drop(CanId id) {
+  statistics_->count_drop(id);
   Kernel& kernel = medium_->kernel();
-  statistics_->count_drop(id, kernel.now());
+  medium_->record_drop(kernel.now(), id);
   kernel.trace().record(kernel.now(), medium_->name(), "frame dropped: transmit queue full");
 }
 

@@ -38,20 +38,11 @@ class BusStatistics {
     s.response_sum_ns += response.count();
     s.max_queueing = std::max(s.max_queueing, t.arbitration_start - t.queued);
   }
-  /// A full transmit queue dropped a frame of `id` (the new one or the oldest waiting one)
-  /// at `t`.
-  void count_drop(CanId id, TimePoint t) {
+  /// A full transmit queue dropped a frame of `id` (the new one or the oldest waiting one).
+  void count_drop(CanId id) {
     ++dropped_;
     ++ids_[slot(id)].dropped;
-    if (drops_.size() < max_recorded_drops) drops_.push_back({t, id});
   }
-  struct Drop {
-    TimePoint at;
-    CanId id;
-  };
-  static constexpr std::size_t max_recorded_drops = 100;
-  /// The first max_recorded_drops drops, in time order.
-  const std::vector<Drop>& drops() const noexcept { return drops_; }
   /// An overwrite-mode queue replaced a waiting frame of `id` by a newer one.
   void count_overwritten(CanId id) { ++ids_[slot(id)].overwritten; }
 
@@ -76,7 +67,6 @@ class BusStatistics {
   std::uint64_t frames_ = 0;
   std::uint64_t dropped_ = 0;
   Duration busy_time_{0};
-  std::vector<Drop> drops_;  // last: a frame's count touches the members above
 };
 
 }  // namespace vecusim::bus

@@ -92,6 +92,18 @@ class Medium {
   /// Called for every error frame, at its end, before the nodes hear of state changes.
   void add_error_observer(ErrorHandler observer) { error_observers_.push_back(observer); }
 
+  /// A drop by a full transmit queue, at `t`: the first max_recorded_drops are kept with
+  /// their times (BusStatistics counts them all).
+  struct Drop {
+    TimePoint at;
+    CanId id;
+  };
+  static constexpr std::size_t max_recorded_drops = 100;
+  void record_drop(TimePoint t, CanId id) {
+    if (drops_.size() < max_recorded_drops) drops_.push_back({t, id});
+  }
+  const std::vector<Drop>& drops() const noexcept { return drops_; }
+
   // ---- error handling (error_handling.cpp) ----
   /// Asked at the SOF of every frame from now on (exact timing only).
   void set_disturbance(DisturbanceSource source);
@@ -200,6 +212,7 @@ class Medium {
   bool stuck_ = false;  // stuck dominant (stuck_dominant.cpp)
   DisturbanceSource disturbance_;
   std::vector<ErrorHandler> error_observers_;
+  std::vector<Drop> drops_;  // last: out of the way of the members every frame touches
 };
 
 }  // namespace vecusim::bus
