@@ -35,12 +35,6 @@
 #include "vecusim/fault_section.hpp"
 #include "vecusim/scenario.hpp"
 
-namespace vecusim {
-// Times print as seconds, verdicts as words in failure messages (found by ADL).
-[[maybe_unused]] static void PrintTo(TimePoint t, std::ostream* out) { *out << format_seconds(t) << " s"; }
-[[maybe_unused]] static void PrintTo(Verdict v, std::ostream* out) { *out << to_string(v); }
-}  // namespace vecusim
-
 namespace vecusim::bus {
 namespace {
 

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +15,12 @@
 #include "vecusim/check_section.hpp"
 #include "vecusim/error.hpp"
 #include "vecusim/system.hpp"
+
+namespace vecusim {
+// Times print as seconds, verdicts as words in failure messages (found by ADL).
+inline void PrintTo(TimePoint t, std::ostream* out) { *out << format_seconds(t) << " s"; }
+inline void PrintTo(Verdict v, std::ostream* out) { *out << to_string(v); }
+}  // namespace vecusim
 
 namespace vecusim::check_test {
 

@@ -21,12 +21,6 @@
 #include "vecusim/vecu/vecu_checks.hpp"
 #include "vecusim/vecu/vecu_faults.hpp"
 
-namespace vecusim {
-// Times print as seconds, verdicts as words in failure messages (found by ADL).
-[[maybe_unused]] static void PrintTo(TimePoint t, std::ostream* out) { *out << format_seconds(t) << " s"; }
-[[maybe_unused]] static void PrintTo(Verdict v, std::ostream* out) { *out << to_string(v); }
-}  // namespace vecusim
-
 namespace vecusim::vecu {
 namespace {
 
